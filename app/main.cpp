@@ -1,0 +1,25 @@
+// ankle: ligament prestrain in multibody joint models.
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.h"
+#include "model/input_error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"ankle: static response and prestrain studies of multibody joint models (Simbody)"};
+    app.require_subcommand(1);
+    ankle::CommandResult result;
+    ankle::addSolveCommand(app, result);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const ankle::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return result.exit_code;
+}

@@ -1,0 +1,127 @@
+#include "app/response_table.h"
+
+#include <limits>
+
+#include "app/json_writer.h"
+#include "model/pose_angles.h"
+
+namespace ankle {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> columnsFor(const AnkleSystem& system) {
+    std::vector<std::string> c = {"moment_Nm", "theta_deg", "x_mm", "y_mm", "dtheta_deg", "residual", "solver"};
+    if (system.jointType() == JointType::Free) {
+        for (const char* extra : {"inversion_deg", "internal_rotation_deg", "z_mm", "residual_Mx_Nmm",
+                                  "residual_My_Nmm", "residual_Mz_Nmm", "residual_Fx_N", "residual_Fy_N", "residual_Fz_N"})
+            c.push_back(extra);
+    }
+    for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason"}) c.push_back(extra);
+    for (const CentralElement& e : system.forces().elements()) {
+        if (e.kind == ElementKind::Ligament) {
+            c.push_back(e.name + "_length_mm");
+            c.push_back(e.name + "_strain");
+            c.push_back(e.name + "_force_N");
+        } else {
+            c.push_back(e.name + "_penetration_mm");
+            c.push_back(e.name + "_force_N");
+        }
+    }
+    return c;
+}
+
+std::vector<Cell> rowFor(AnkleSystem& system, double moment_Nm, const Equilibrium& e, int subdivisions,
+                         double rest_theta_deg) {
+    const bool ok = e.solved;
+    const auto num = [ok](double v) { return Cell::of(ok ? v : kNaN); };
+    const JointAngles a = jointAngles(e.pose);
+    std::vector<Cell> r = {Cell::of(moment_Nm), num(a.flexion_deg), num(e.pose.p_mm.x()), num(e.pose.p_mm.y()),
+                           num(a.flexion_deg - rest_theta_deg), Cell::of(e.residual),
+                           Cell::of(ok ? pathName(e.path) : "failed")};
+    if (system.jointType() == JointType::Free) {
+        r.push_back(num(a.inversion_deg));
+        r.push_back(num(a.internal_rotation_deg));
+        r.push_back(num(e.pose.p_mm.z()));
+        for (int i = 0; i < 6; ++i) r.push_back(Cell::of(i < e.Q.size() ? e.Q[i] : kNaN));
+    }
+    r.push_back(Cell::of(static_cast<double>(e.iterations)));
+    r.push_back(Cell::of(e.min_eigenvalue));
+    r.push_back(Cell::of(static_cast<double>(subdivisions)));
+    r.push_back(Cell::of(ok ? std::string() : std::string(reasonName(e.reason))));
+    system.setPose(e.pose);
+    const std::vector<ElementReport> reports = system.reports();
+    const auto& elements = system.forces().elements();
+    for (size_t i = 0; i < elements.size(); ++i) {
+        const ElementReport& rep = reports[i];
+        if (elements[i].kind == ElementKind::Ligament) {
+            r.push_back(num(rep.length_mm));
+            r.push_back(num(rep.strain));
+            r.push_back(num(rep.force_N));
+        } else {
+            r.push_back(num(rep.penetration_mm));
+            r.push_back(num(rep.force_N));
+        }
+    }
+    return r;
+}
+
+void writeCsvRow(std::string& out, const std::vector<Cell>& row) {
+    for (size_t i = 0; i < row.size(); ++i) {
+        if (i) out += ',';
+        out += row[i].is_text ? row[i].text : formatNumber(row[i].number);
+    }
+    out += '\n';
+}
+
+void writeJsonRow(JsonWriter& w, const std::vector<std::string>& columns, const std::vector<Cell>& row) {
+    w.beginObject();
+    for (size_t i = 0; i < row.size(); ++i) {
+        w.key(columns[i]);
+        if (row[i].is_text)
+            w.value(row[i].text);
+        else
+            w.value(row[i].number);
+    }
+    w.endObject();
+}
+
+}  // namespace
+
+ResponseTable responseTable(AnkleSystem& system, const SweepResult& sweep) {
+    ResponseTable t;
+    t.columns = columnsFor(system);
+    const double rest_theta = jointAngles(sweep.rest.pose).flexion_deg;
+    t.rest = rowFor(system, 0.0, sweep.rest, 0, rest_theta);
+    for (const SweepPoint& p : sweep.points)
+        t.points.push_back(rowFor(system, p.moment_Nm, p.equilibrium, p.subdivisions, rest_theta));
+    return t;
+}
+
+std::string responseCsv(const ResponseTable& t) {
+    std::string out;
+    for (size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + t.columns[i];
+    out += '\n';
+    for (const auto& row : t.points) writeCsvRow(out, row);
+    return out;
+}
+
+std::string responseJson(const ResponseTable& t, const ModelDescription& model) {
+    JsonWriter w;
+    w.beginObject();
+    w.field("model", model.name);
+    w.field("source", model.source_file);
+    w.field("joint", model.joint.type == JointType::Planar ? "planar" : "free");
+    w.field("tolerance", model.solver.tolerance);
+    w.key("units").beginObject().field("length", "mm").field("force", "N").field("moment", "N*m")
+        .field("residual", "N + N*mm").field("angle", "deg").endObject();
+    w.key("rest");
+    writeJsonRow(w, t.columns, t.rest);
+    w.key("points").beginArray();
+    for (const auto& row : t.points) writeJsonRow(w, t.columns, row);
+    w.endArray();
+    w.endObject();
+    return w.str() + "\n";
+}
+
+}  // namespace ankle

@@ -1,0 +1,33 @@
+// The angular response of a solved sweep as one table, the same for CSV and JSON:
+// a row for the rest location and one per load step.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/ankle_system.h"
+#include "model/load_sweep.h"
+
+namespace ankle {
+
+struct Cell {
+    double number = 0;
+    std::string text;
+    bool is_text = false;
+    static Cell of(double v) { return Cell{v, {}, false}; }
+    static Cell of(const std::string& s) { return Cell{0, s, true}; }
+};
+
+struct ResponseTable {
+    std::vector<std::string> columns;
+    std::vector<Cell> rest;
+    std::vector<std::vector<Cell>> points;
+};
+
+// Element values come from the system's Simbody force elements at each solved pose.
+ResponseTable responseTable(AnkleSystem& system, const SweepResult& sweep);
+
+std::string responseCsv(const ResponseTable& table);
+std::string responseJson(const ResponseTable& table, const ModelDescription& model);
+
+}  // namespace ankle

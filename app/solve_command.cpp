@@ -1,0 +1,69 @@
+// `ankle solve`: the rest location and angular response of one model.
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/model_source.h"
+#include "app/output_files.h"
+#include "app/response_table.h"
+#include "model/ankle_system.h"
+#include "model/load_sweep.h"
+#include "model/pose_angles.h"
+
+namespace ankle {
+namespace {
+
+void printSummary(const ModelDescription& model, const SweepResult& sweep) {
+    const Equilibrium& rest = sweep.rest;
+    const JointAngles a = jointAngles(rest.pose);
+    std::printf("model: %s (%s)\n", model.name.c_str(), model.source_file.c_str());
+    std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n",
+                a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
+                rest.solved ? "solved" : reasonName(rest.reason));
+    std::printf("%10s %12s %10s %10s %10s %10s\n", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual",
+                "solver");
+    const int n = static_cast<int>(sweep.points.size());
+    const int rows = std::min(n, 11);
+    for (int k = 0; k < rows; ++k) {
+        const SweepPoint& p = sweep.points[rows == 1 ? 0 : k * (n - 1) / (rows - 1)];
+        const Equilibrium& e = p.equilibrium;
+        if (!e.solved) {
+            std::printf("%10.3f %12s %10s %10s %10.2e %10s (%s)\n", p.moment_Nm, "-", "-", "-", e.residual, "failed",
+                        reasonName(e.reason));
+            continue;
+        }
+        std::printf("%10.3f %12.4f %10.4f %10.4f %10.2e %10s\n", p.moment_Nm,
+                    jointAngles(e.pose).flexion_deg - a.flexion_deg, e.pose.p_mm.x(), e.pose.p_mm.y(), e.residual,
+                    pathName(e.path));
+    }
+}
+
+int runSolve(const std::string& model_path, const std::string& out_dir) {
+    const ModelDescription model = loadModel(model_path);  // throws InputError before any output
+    AnkleSystem system(model);
+    const SweepResult sweep = solveSweep(system, model.load, model.solver);
+    printSummary(model, sweep);
+    const ResponseTable table = responseTable(system, sweep);
+    makeDirectories(out_dir);
+    writeFileAtomically(out_dir + "/response.csv", responseCsv(table));
+    writeFileAtomically(out_dir + "/response.json", responseJson(table, model));
+    std::printf("wrote %s/response.csv and %s/response.json\n", out_dir.c_str(), out_dir.c_str());
+    if (!sweep.complete()) {
+        std::fprintf(stderr, "warning: some points did not solve; see the 'reason' column\n");
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addSolveCommand(CLI::App& app, CommandResult& result) {
+    auto* cmd = app.add_subcommand("solve", "Solve the rest location and the flexion-moment sweep of a model");
+    auto model = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>("results");
+    cmd->add_option("MODEL", *model, "Model description (XML); the embedded planar ankle if omitted");
+    cmd->add_option("--out", *out, "Output directory for response.csv and response.json")->capture_default_str();
+    cmd->callback([model, out, &result] { result.exit_code = runSolve(*model, *out); });
+}
+
+}  // namespace ankle

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project builds, tests and reports with, if missing.
+# Nothing else is downloaded, at build or at run time.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libsimbody-dev libeigen3-dev coinor-libipopt-dev libtinyxml2-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+  gnuplot-nox
+)
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

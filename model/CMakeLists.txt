@@ -1,0 +1,18 @@
+# The description: plain data and its validation (no Simbody).
+add_library(ankle_description validate.cpp)
+target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
+
+# The model: force laws, the Simbody system, statics.
+add_library(ankle_model
+  force_laws.cpp
+  joint_forces.cpp
+  force_elements.cpp
+  ankle_system.cpp
+  energy_goal.cpp
+  ipopt_statics.cpp
+  statics.cpp
+  load_sweep.cpp
+)
+target_include_directories(ankle_model PUBLIC ${PROJECT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})
+target_link_libraries(ankle_model PUBLIC ankle_description ${Simbody_LIBRARIES} Eigen3::Eigen PkgConfig::IPOPT)

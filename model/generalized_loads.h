@@ -1,0 +1,49 @@
+// The joint's loads in the mobilities of its Simbody joint: the residual every statics
+// path drives to zero, its stiffness, and the total potential energy it derives from.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "model/joint_forces.h"
+
+namespace ankle {
+
+// Small fixed-capacity vectors and matrices (at most 6 mobilities): no heap on the hot path.
+using GenVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+using GenMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using MotionMap = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+
+struct GeneralizedState {
+    GenVector Q;             // generalized forces [N·mm for rotations, N for translations]
+    GenMatrix K;             // stiffness −dQ/du (filled on request)
+    double energy_Nmm = 0;   // elastic energy plus the load's potential
+};
+
+class GeneralizedLoads {
+public:
+    GeneralizedLoads(const JointForces& forces, const MotionMap& H) : forces_(forces), H_(H) {}
+
+    int dofs() const { return static_cast<int>(H_.cols()); }
+    const MotionMap& motionMap() const { return H_; }
+    const JointForces& forces() const { return forces_; }
+
+    void at(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out, bool with_stiffness) const {
+        forces_.evaluate(pose, sweep_moment_Nm, eval_, with_stiffness);
+        out.Q.noalias() = H_.transpose() * eval_.wrench;
+        if (with_stiffness) out.K.noalias() = -(H_.transpose() * eval_.dwrench * H_);
+        out.energy_Nmm = eval_.elastic_energy_Nmm + forces_.loadPotential(pose, sweep_moment_Nm);
+    }
+
+    // The pose displaced by generalized displacements du.
+    Pose displaced(const Pose& pose, const GenVector& du) const { return pose.displaced(H_ * du); }
+
+    // |Q| summed over the components: the tolerance's measure (N + N·mm).
+    static double residualNorm(const GenVector& Q) { return Q.cwiseAbs().sum(); }
+
+private:
+    const JointForces& forces_;
+    const MotionMap& H_;
+    mutable ForceEvaluation eval_;
+};
+
+}  // namespace ankle

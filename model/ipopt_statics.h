@@ -1,0 +1,21 @@
+// Ipopt's path for ill-conditioned statics: the same energy minimisation as the
+// Assembler's, through Ipopt's C++ TNLP interface (its C interface clashes with the copy
+// of Ipopt inside Simbody's SimTKmath), with exact gradient and Hessian.
+#pragma once
+
+#include "model/generalized_loads.h"
+
+namespace ankle {
+
+struct IpoptOutcome {
+    bool converged = false;
+    Pose pose;
+    int iterations = 0;
+    std::string status;
+};
+
+// Minimises the energy over displacements from `start`; unbounded.
+IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
+                               int max_iterations, double tolerance);
+
+}  // namespace ankle

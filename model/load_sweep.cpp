@@ -1,0 +1,93 @@
+#include "model/load_sweep.h"
+
+#include <Eigen/Cholesky>
+
+namespace ankle {
+
+bool SweepResult::complete() const {
+    if (!rest.solved) return false;
+    for (const SweepPoint& p : points)
+        if (!p.equilibrium.solved) return false;
+    return true;
+}
+
+int SweepResult::solves() const { return solves_; }
+
+namespace {
+
+class Continuation {
+public:
+    Continuation(AnkleSystem& system, const SolverSettings& settings)
+        : solver_(system, settings), settings_(settings) {}
+
+    Equilibrium solveFrom(const Pose& start, double M, int& solves) {
+        ++solves;
+        return solver_.solve(start, M);
+    }
+
+    // From a solved point (pose, M0) to M1: predictor, then the solver; halving on failure.
+    Equilibrium step(const Pose& from, double M0, double M1, int depth, int& subdivisions, int& solves) {
+        Equilibrium e = solveFrom(predict(from, M0, M1), M1, solves);
+        if (e.solved || depth >= settings_.max_subdivisions) return e;
+        const double Mmid = 0.5 * (M0 + M1);
+        int sub = 0;
+        const Equilibrium mid = step(from, M0, Mmid, depth + 1, sub, solves);
+        if (!mid.solved) return e;
+        Equilibrium last = step(mid.pose, Mmid, M1, depth + 1, sub, solves);
+        subdivisions = std::max(subdivisions, sub + 1);
+        return last.solved ? last : e;
+    }
+
+private:
+    // The tangent: K du = Hᵀ Δw_ext. Skipped where the stiffness is not positive definite.
+    Pose predict(const Pose& from, double M0, double M1) const {
+        const GeneralizedLoads& loads = solver_.loads();
+        GeneralizedState at;
+        loads.at(from, M0, at, true);
+        const Eigen::LLT<GenMatrix> llt(0.5 * (at.K + at.K.transpose()));
+        if (llt.info() != Eigen::Success) return from;
+        const Vector6 dw = loads.forces().externalWrench(M1) - loads.forces().externalWrench(M0);
+        const GenVector du = llt.solve(loads.motionMap().transpose() * dw);
+        return du.allFinite() ? loads.displaced(from, du) : from;
+    }
+
+    StaticsSolver solver_;
+    const SolverSettings& settings_;
+};
+
+}  // namespace
+
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings) {
+    Continuation c(system, settings);
+    SweepResult out;
+    out.rest = c.solveFrom(Pose{}, 0.0, out.solves_);
+    out.points.resize(load.steps);
+    for (int i = 0; i < load.steps; ++i) out.points[i].moment_Nm = load.momentAt(i);
+    if (!out.rest.solved) {
+        for (SweepPoint& p : out.points) {
+            p.equilibrium.reason = FailureReason::NoConvergence;
+            p.equilibrium.detail = "the rest location did not solve";
+        }
+        return out;
+    }
+    // Up from the rest through the moments ≥ 0, then down through those < 0.
+    auto chain = [&](int first, int last, int dir) {
+        Pose pose = out.rest.pose;
+        double M = 0;
+        for (int i = first; i != last; i += dir) {
+            SweepPoint& p = out.points[i];
+            p.equilibrium = c.step(pose, M, p.moment_Nm, 0, p.subdivisions, out.solves_);
+            if (p.equilibrium.solved) {
+                pose = p.equilibrium.pose;
+                M = p.moment_Nm;
+            }
+        }
+    };
+    int first_nonneg = 0;
+    while (first_nonneg < load.steps && out.points[first_nonneg].moment_Nm < 0) ++first_nonneg;
+    chain(first_nonneg, load.steps, +1);
+    chain(first_nonneg - 1, -1, -1);
+    return out;
+}
+
+}  // namespace ankle

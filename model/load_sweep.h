@@ -1,0 +1,31 @@
+// The load sweep by continuation: the rest location (M = 0) from the reference pose,
+// then from the rest up to the largest and down to the smallest moment, each step
+// starting from the last solution with a tangent predictor; a failed step is retried
+// with the load step halved (up to the settings' subdivisions) before it is declared failed.
+#pragma once
+
+#include <vector>
+
+#include "model/description.h"
+#include "model/statics.h"
+
+namespace ankle {
+
+struct SweepPoint {
+    double moment_Nm = 0;
+    Equilibrium equilibrium;
+    int subdivisions = 0;  // halvings it took (0 = the step as given)
+};
+
+struct SweepResult {
+    Equilibrium rest;                // M = 0, from the reference pose
+    std::vector<SweepPoint> points;  // in the order of the load steps (ascending moment)
+    bool complete() const;           // the rest and every point solved
+    int solves() const;              // equilibria computed, subdivisions included
+    int solves_ = 0;
+};
+
+// Solves the rest and the sweep of `load` on `system` with `settings`.
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings);
+
+}  // namespace ankle

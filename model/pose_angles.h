@@ -1,0 +1,28 @@
+// The moving segment's orientation as clinical angles: a body-fixed z–x–y sequence,
+// R = Rz(flexion) · Rx(inversion) · Ry(internal rotation), in degrees. For a planar joint
+// only flexion is non-zero.
+#pragma once
+
+#include <cmath>
+
+#include "model/joint_forces.h"
+
+namespace ankle {
+
+struct JointAngles {
+    double flexion_deg = 0;            // about z (the planar model's θ)
+    double inversion_deg = 0;          // about the rotated x
+    double internal_rotation_deg = 0;  // about the twice-rotated y
+};
+
+inline JointAngles jointAngles(const Pose& pose) {
+    constexpr double kDeg = 180.0 / M_PI;
+    const Eigen::Matrix3d& R = pose.R;
+    JointAngles a;
+    a.flexion_deg = kDeg * std::atan2(-R(0, 1), R(1, 1));
+    a.inversion_deg = kDeg * std::asin(std::max(-1.0, std::min(1.0, R(2, 1))));
+    a.internal_rotation_deg = kDeg * std::atan2(-R(2, 0), R(2, 2));
+    return a;
+}
+
+}  // namespace ankle

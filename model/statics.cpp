@@ -1,0 +1,219 @@
+#include "model/statics.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <memory>
+
+#include "model/energy_goal.h"
+#include "model/ipopt_statics.h"
+
+namespace ankle {
+
+const char* pathName(SolverPath path) {
+    switch (path) {
+        case SolverPath::Newton: return "newton";
+        case SolverPath::Assembler: return "assembler";
+        case SolverPath::Ipopt: return "ipopt";
+        case SolverPath::None: break;
+    }
+    return "none";
+}
+
+const char* reasonName(FailureReason reason) {
+    switch (reason) {
+        case FailureReason::NoConvergence: return "no_convergence";
+        case FailureReason::Dislocation: return "dislocation";
+        case FailureReason::Unstable: return "unstable";
+        case FailureReason::NonFinite: return "non_finite";
+        case FailureReason::None: break;
+    }
+    return "none";
+}
+
+StaticsSolver::StaticsSolver(AnkleSystem& system, const SolverSettings& settings)
+    : system_(system), loads_(system.forces(), system.motionMap()), settings_(settings) {}
+
+namespace {
+
+double merit(const GenVector& Q) { return 0.5 * Q.squaredNorm(); }
+
+// Levenberg–Marquardt scaling: the stiffness's diagonal, floored per kind of mobility so
+// that a point where nothing is loaded yet (zero stiffness) still gets a sensible step.
+GenVector dampingScale(const GenMatrix& K, const MotionMap& H) {
+    GenVector D(K.rows());
+    for (int i = 0; i < K.rows(); ++i) {
+        const bool rotation = H.col(i).head<3>().squaredNorm() > 0;
+        const double floor = rotation ? 1e3 : 1.0;  // N·mm/rad, N/mm: a soft ligament's order
+        D[i] = std::max(std::abs(K(i, i)), floor);
+    }
+    return D;
+}
+
+}  // namespace
+
+Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iterations) const {
+    Equilibrium e;
+    e.path = SolverPath::Newton;
+    GeneralizedState at, trial_at;
+    Pose pose = start;
+    loads_.at(pose, M, at, true);
+    double mu = 0;  // 0: plain Newton; > 0: damped
+    for (int it = 0;; ++it) {
+        if (!at.Q.allFinite() || !at.K.allFinite()) {
+            e.reason = FailureReason::NonFinite;
+            break;
+        }
+        if (GeneralizedLoads::residualNorm(at.Q) < settings_.tolerance) {
+            e.solved = true;
+            break;
+        }
+        if (it >= max_iterations) {
+            e.reason = FailureReason::NoConvergence;
+            break;
+        }
+        e.iterations = it + 1;
+        const double m0 = merit(at.Q);
+        bool accepted = false;
+        if (mu == 0) {
+            // Newton: K du = Q, with a backtracking line search on ½|Q|².
+            const Eigen::LLT<GenMatrix> llt(0.5 * (at.K + at.K.transpose()));
+            if (llt.info() == Eigen::Success) {
+                const GenVector du = Eigen::PartialPivLU<GenMatrix>(at.K).solve(at.Q);
+                for (double t = 1; t > 1e-4 && du.allFinite(); t *= 0.5) {
+                    const Pose p = loads_.displaced(pose, t * du);
+                    loads_.at(p, M, trial_at, true);
+                    if (trial_at.Q.allFinite() && merit(trial_at.Q) < (1 - 1e-4 * t) * m0) {
+                        pose = p;
+                        std::swap(at, trial_at);
+                        accepted = true;
+                        break;
+                    }
+                }
+            }
+            if (!accepted) mu = 1e-3;
+        }
+        if (!accepted) {
+            // Damped: (K + μ D) du = Q, raising μ until the residual drops.
+            const GenVector D = dampingScale(at.K, loads_.motionMap());
+            for (; mu < 1e12; mu *= 10) {
+                GenMatrix A = at.K;
+                A.diagonal() += mu * D;
+                const GenVector du = Eigen::PartialPivLU<GenMatrix>(A).solve(at.Q);
+                if (!du.allFinite()) continue;
+                const Pose p = loads_.displaced(pose, du);
+                loads_.at(p, M, trial_at, true);
+                if (trial_at.Q.allFinite() && merit(trial_at.Q) < m0) {
+                    pose = p;
+                    std::swap(at, trial_at);
+                    accepted = true;
+                    mu = mu < 1e-6 ? 0 : mu / 10;
+                    break;
+                }
+            }
+            if (!accepted) {
+                e.reason = FailureReason::NoConvergence;
+                e.detail = "no step reduces the residual";
+                break;
+            }
+        }
+    }
+    e.pose = pose;
+    return e;
+}
+
+Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
+    Equilibrium e;
+    int iterations = 0;
+    try {
+        system_.setPose(start);
+        SimTK::Assembler asmb(system_.system());
+        asmb.setAccuracy(1e-12);
+        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M), 1.0);
+        asmb.assemble(system_.state());
+        iterations = asmb.getNumGoalEvals();
+        system_.system().realize(system_.state(), SimTK::Stage::Position);
+        e = newton(system_.pose(), M, settings_.max_newton_iterations);
+    } catch (const std::exception& ex) {
+        e = newton(start, M, 0);
+        e.solved = false;
+        e.reason = FailureReason::NoConvergence;
+        e.detail = std::string("Assembler: ") + ex.what();
+    }
+    e.iterations += iterations;
+    e.path = SolverPath::Assembler;
+    return e;
+}
+
+Equilibrium StaticsSolver::ipopt(const Pose& start, double M) {
+    const IpoptOutcome o = minimiseWithIpopt(loads_, start, M, settings_.max_ipopt_iterations, 1e-12);
+    Equilibrium e = newton(o.pose, M, settings_.max_newton_iterations);
+    e.iterations += o.iterations;
+    e.path = SolverPath::Ipopt;
+    if (!e.solved && e.detail.empty()) e.detail = o.status;
+    return e;
+}
+
+void StaticsSolver::finish(Equilibrium& e, double M) const {
+    GeneralizedState at;
+    loads_.at(e.pose, M, at, true);
+    e.Q = at.Q;
+    e.residual = GeneralizedLoads::residualNorm(at.Q);
+    if (!at.Q.allFinite() || !at.K.allFinite() || !e.pose.p_mm.allFinite()) {
+        e.solved = false;
+        e.reason = FailureReason::NonFinite;
+        e.min_eigenvalue = e.max_eigenvalue = 0;
+        return;
+    }
+    const Eigen::SelfAdjointEigenSolver<GenMatrix> eig(0.5 * (at.K + at.K.transpose()), Eigen::EigenvaluesOnly);
+    e.min_eigenvalue = eig.eigenvalues().minCoeff();
+    e.max_eigenvalue = eig.eigenvalues().maxCoeff();
+    if (e.solved && e.residual >= settings_.tolerance) {
+        e.solved = false;
+        e.reason = FailureReason::NoConvergence;
+    }
+    if (e.solved && e.min_eigenvalue < -kNearSingular * std::abs(e.max_eigenvalue)) {
+        e.solved = false;
+        e.reason = FailureReason::Unstable;
+    }
+    if (!e.solved && e.reason == FailureReason::NoConvergence) {
+        bool any_contact = false;
+        for (const CentralElement& c : loads_.forces().elements())
+            if (c.kind == ElementKind::Contact && c.at(c.distance(e.pose)).tension_N != 0) any_contact = true;
+        if (!any_contact && system_.forces().elements().size() > static_cast<size_t>(system_.forces().ligamentCount()))
+            e.reason = FailureReason::Dislocation;
+    }
+}
+
+bool StaticsSolver::wellConditioned(const Equilibrium& e) const {
+    return e.min_eigenvalue > kNearSingular * std::abs(e.max_eigenvalue);
+}
+
+Equilibrium StaticsSolver::solve(const Pose& start, double M) {
+    Equilibrium e = newton(start, M, settings_.max_newton_iterations);
+    finish(e, M);
+    int iterations = e.iterations;
+    if (!e.solved) {
+        e = assembler(start, M);
+        finish(e, M);
+        iterations += e.iterations;
+    }
+    if (!e.solved || !wellConditioned(e)) {
+        Equilibrium i = ipopt(e.solved ? e.pose : start, M);
+        finish(i, M);
+        iterations += i.iterations;
+        if (i.solved || !e.solved) e = i;
+    }
+    e.iterations = iterations;
+    // The configuration Simbody's mobilizer realizes; re-checked only if it moved.
+    const Pose realized = system_.setPose(e.pose);
+    system_.setSweepMoment(M);
+    if (!realized.R.isApprox(e.pose.R, 1e-14) || !realized.p_mm.isApprox(e.pose.p_mm, 1e-14)) {
+        e.pose = realized;
+        finish(e, M);
+    }
+    return e;
+}
+
+}  // namespace ankle

@@ -1,0 +1,72 @@
+// Static equilibrium of the joint at one load: the moving segment's pose where the
+// generalized forces vanish to the tolerance.
+//
+// Paths, tried in turn: Newton steps on the residual with the analytic stiffness (fast,
+// from a good start); Simbody's Assembler minimising the potential energy, finished by
+// Newton steps; Ipopt minimising the same energy, finished by Newton steps. Ipopt also
+// takes every point whose stiffness is near-singular (the strain-free rest, where each
+// cable sits exactly at slack and each contact just touches).
+#pragma once
+
+#include <string>
+
+#include "model/ankle_system.h"
+#include "model/generalized_loads.h"
+
+namespace ankle {
+
+enum class SolverPath { None, Newton, Assembler, Ipopt };
+const char* pathName(SolverPath path);
+
+// Why a point did not solve: a fixed list.
+enum class FailureReason {
+    None,
+    NoConvergence,  // no path reached the tolerance within its iteration limit
+    Dislocation,    // every contact lost: nothing holds the segment
+    Unstable,       // the equilibrium found has a negative stiffness eigenvalue
+    NonFinite       // a load or position became NaN or infinite
+};
+const char* reasonName(FailureReason reason);
+
+struct Equilibrium {
+    bool solved = false;
+    Pose pose;
+    GenVector Q;                 // the generalized residual at `pose`
+    double residual = 0;         // Σ|Q_i| [N + N·mm]
+    int iterations = 0;          // over every path tried
+    SolverPath path = SolverPath::None;   // the path that solved it, or the last one tried
+    double min_eigenvalue = 0;   // of the stiffness's symmetric part [mixed units]
+    double max_eigenvalue = 0;
+    FailureReason reason = FailureReason::None;
+    std::string detail;
+};
+
+class StaticsSolver {
+public:
+    StaticsSolver(AnkleSystem& system, const SolverSettings& settings);
+
+    // The equilibrium nearest `start` at sweep moment M [N·m], by every path needed.
+    // On return the system's state holds the solution (or the best point found).
+    Equilibrium solve(const Pose& start, double sweep_moment_Nm);
+
+    // The single paths, each finished by Newton steps, usable alone.
+    Equilibrium newton(const Pose& start, double sweep_moment_Nm, int max_iterations) const;
+    Equilibrium assembler(const Pose& start, double sweep_moment_Nm);
+    Equilibrium ipopt(const Pose& start, double sweep_moment_Nm);
+
+    // The stiffness's eigenvalues are near-singular when min ≤ this × max.
+    static constexpr double kNearSingular = 1e-9;
+
+    const GeneralizedLoads& loads() const { return loads_; }
+    const SolverSettings& settings() const { return settings_; }
+
+private:
+    void finish(Equilibrium& e, double sweep_moment_Nm) const;  // residual, eigenvalues, reason
+    bool wellConditioned(const Equilibrium& e) const;
+
+    AnkleSystem& system_;
+    GeneralizedLoads loads_;
+    SolverSettings settings_;
+};
+
+}  // namespace ankle

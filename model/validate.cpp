@@ -1,0 +1,139 @@
+#include "model/validate.h"
+
+#include <cmath>
+#include <set>
+
+#include "model/input_error.h"
+
+namespace ankle {
+namespace {
+
+struct Checker {
+    const ModelDescription& model;
+
+    [[noreturn]] void fail(int line, const std::string& what) const {
+        throw InputError(model.source_file, line, what);
+    }
+    void finite(double v, int line, const std::string& what) const {
+        if (!std::isfinite(v)) fail(line, what + " must be a finite number");
+    }
+    void positive(double v, int line, const std::string& what) const {
+        finite(v, line, what);
+        if (!(v > 0)) fail(line, what + " must be > 0 (got " + std::to_string(v) + ")");
+    }
+    void finitePoint(const Eigen::Vector3d& p, int line, const std::string& what) const {
+        if (!p.allFinite()) fail(line, what + " must have finite coordinates");
+    }
+    const Body& body(const std::string& name, int line, const std::string& who) const {
+        for (const Body& b : model.bodies)
+            if (b.name == name) return b;
+        fail(line, who + " refers to unknown body '" + name + "'");
+    }
+    void material(const Sphere& s, const std::string& who) const {
+        positive(s.radius_mm, s.line, who + " radius [mm]");
+        positive(s.E_MPa, s.line, who + " E [MPa]");
+        finite(s.nu, s.line, who + " nu");
+        if (!(s.nu > -1 && s.nu < 0.5))
+            fail(s.line, who + " nu must lie in (-1, 0.5) (got " + std::to_string(s.nu) + ")");
+    }
+};
+
+}  // namespace
+
+Eigen::Vector3d projected(const ModelDescription& model, const Eigen::Vector3d& point_mm) {
+    if (model.joint.type == JointType::Planar) return {point_mm.x(), point_mm.y(), 0.0};
+    return point_mm;
+}
+
+double referenceLength(const ModelDescription& model, const Ligament& ligament) {
+    return (projected(model, ligament.insertion.point_mm) - projected(model, ligament.origin.point_mm)).norm();
+}
+
+double slackLength(const ModelDescription& model, const Ligament& ligament) {
+    return ligament.slack_kind == SlackKind::Length ? ligament.slack_value
+                                                    : ligament.slack_value * referenceLength(model, ligament);
+}
+
+void validateModel(const ModelDescription& model) {
+    const Checker c{model};
+
+    if (model.bodies.size() != 2) c.fail(model.joint.line, "a model needs exactly two bodies (got " +
+                                                             std::to_string(model.bodies.size()) + ")");
+    std::set<std::string> names;
+    int fixed = 0;
+    for (const Body& b : model.bodies) {
+        if (b.name.empty()) c.fail(b.line, "body name must not be empty");
+        if (!names.insert(b.name).second) c.fail(b.line, "duplicate body name '" + b.name + "'");
+        fixed += b.fixed;
+    }
+    if (fixed != 1) c.fail(model.bodies.front().line, "exactly one body must be fixed (got " + std::to_string(fixed) + ")");
+
+    const Joint& j = model.joint;
+    const Body& parent = c.body(j.parent, j.line, "joint parent");
+    const Body& child = c.body(j.child, j.line, "joint child");
+    if (!parent.fixed) c.fail(j.line, "joint parent '" + j.parent + "' must be the fixed body");
+    if (child.fixed) c.fail(j.line, "joint child '" + j.child + "' must be the moving body");
+
+    names.clear();
+    for (const Ligament& l : model.ligaments) {
+        const std::string who = "ligament '" + l.name + "'";
+        if (l.name.empty()) c.fail(l.line, "ligament name must not be empty");
+        if (!names.insert(l.name).second) c.fail(l.line, "duplicate ligament name '" + l.name + "'");
+        const Body& bo = c.body(l.origin.body, l.origin.line, who + " origin");
+        const Body& bi = c.body(l.insertion.body, l.insertion.line, who + " insertion");
+        if (bo.name == bi.name) c.fail(l.line, who + " must connect the two bodies (both ends on '" + bo.name + "')");
+        c.finitePoint(l.origin.point_mm, l.origin.line, who + " origin");
+        c.finitePoint(l.insertion.point_mm, l.insertion.line, who + " insertion");
+        c.positive(l.A_N, l.line, who + " A [N]");
+        c.positive(l.B, l.line, who + " B");
+        if (!(referenceLength(model, l) > 1e-9))
+            c.fail(l.line, who + " has zero length at the reference pose");
+        if (l.slack_kind == SlackKind::Length)
+            c.positive(l.slack_value, l.line, who + " slack_length [mm]");
+        else
+            c.positive(l.slack_value, l.line, who + " slack_factor");
+    }
+
+    names.clear();
+    for (const ContactPair& p : model.contacts) {
+        const std::string who = "contact '" + p.name + "'";
+        if (p.name.empty()) c.fail(p.line, "contact name must not be empty");
+        if (!names.insert(p.name).second) c.fail(p.line, "duplicate contact name '" + p.name + "'");
+        if (p.first.concave && p.second.concave) c.fail(p.line, who + " cannot have two concave spheres");
+        const Body& b1 = c.body(p.first.body, p.first.line, who + " sphere");
+        const Body& b2 = c.body(p.second.body, p.second.line, who + " sphere");
+        if (b1.name == b2.name) c.fail(p.line, who + " must connect the two bodies (both spheres on '" + b1.name + "')");
+        c.finitePoint(p.first.centre_mm, p.first.line, who + " sphere centre");
+        c.finitePoint(p.second.centre_mm, p.second.line, who + " sphere centre");
+        c.material(p.first, who + " sphere");
+        c.material(p.second, who + " sphere");
+        if (p.ballInSocket() && !(p.second.radius_mm < p.first.radius_mm))
+            c.fail(p.second.line, who + ": the convex radius (" + std::to_string(p.second.radius_mm) +
+                                      " mm) must be smaller than the concave radius (" +
+                                      std::to_string(p.first.radius_mm) + " mm)");
+    }
+
+    const Load& ld = model.load;
+    c.finite(ld.moment_min_Nm, ld.line, "load moment_min [N·m]");
+    c.finite(ld.moment_max_Nm, ld.line, "load moment_max [N·m]");
+    if (ld.moment_min_Nm > ld.moment_max_Nm) c.fail(ld.line, "load moment_min must not exceed moment_max");
+    if (ld.steps < 2) c.fail(ld.line, "load steps must be at least 2 (got " + std::to_string(ld.steps) + ")");
+    c.finitePoint(ld.sweep_axis, ld.line, "load axis");
+    if (!(ld.sweep_axis.norm() > 0)) c.fail(ld.line, "load axis must not be zero");
+    c.finitePoint(ld.constant_moment_Nm, ld.line, "load constant moment");
+    c.finitePoint(ld.constant_force_N, ld.line, "load constant force");
+    if (model.joint.type == JointType::Planar) {
+        const Eigen::Vector3d a = ld.sweep_axis.normalized();
+        if (std::abs(a.x()) > 0 || std::abs(a.y()) > 0)
+            c.fail(ld.line, "a planar joint takes a load axis along z only");
+    }
+
+    const SolverSettings& s = model.solver;
+    c.positive(s.tolerance, s.line, "solver tolerance");
+    if (s.max_newton_iterations < 1) c.fail(s.line, "solver newton_iterations must be at least 1");
+    if (s.max_assembler_iterations < 1) c.fail(s.line, "solver assembler_iterations must be at least 1");
+    if (s.max_ipopt_iterations < 1) c.fail(s.line, "solver ipopt_iterations must be at least 1");
+    if (s.max_subdivisions < 0) c.fail(s.line, "solver subdivisions must not be negative");
+}
+
+}  // namespace ankle

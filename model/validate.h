@@ -1,0 +1,21 @@
+// Checks that a model description is consistent before anything is built from it.
+#pragma once
+
+#include "model/description.h"
+
+namespace ankle {
+
+// Throws InputError naming the description's file and the offending element's line.
+void validateModel(const ModelDescription& model);
+
+// The ligament's length at the reference pose (both segment frames coincide) [mm],
+// with the joint's projection applied (a planar joint drops z).
+double referenceLength(const ModelDescription& model, const Ligament& ligament);
+
+// The slack length the description asks for [mm].
+double slackLength(const ModelDescription& model, const Ligament& ligament);
+
+// The point as the joint sees it: a planar joint projects onto the sagittal plane (z = 0).
+Eigen::Vector3d projected(const ModelDescription& model, const Eigen::Vector3d& point_mm);
+
+}  // namespace ankle

@@ -1,0 +1,7 @@
+function(ankle_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ankle_app GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ANKLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+ankle_test(test_model_reader test_model_reader.cpp)

@@ -1,0 +1,12 @@
+# The XML layer: reads and writes model descriptions; depends on model/ for the plain data only.
+add_library(ankle_xml
+  model_reader.cpp
+  model_writer.cpp
+  xml_values.cpp
+)
+target_include_directories(ankle_xml PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ankle_xml PUBLIC ankle_description tinyxml2::tinyxml2 Eigen3::Eigen)
+# The default model, embedded so that the program runs without the source tree.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/planar_ankle.xml ANKLE_DEFAULT_MODEL_XML)
+configure_file(default_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_model.cpp @ONLY)
+target_sources(ankle_xml PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_model.cpp)

@@ -1,0 +1,249 @@
+#include "xml/model_reader.h"
+
+#include <tinyxml2.h>
+
+#include <cstring>
+#include <utility>
+
+#include "model/input_error.h"
+#include "model/validate.h"
+#include "xml/xml_values.h"
+
+namespace ankle {
+namespace {
+
+using tinyxml2::XMLElement;
+
+// The only version of the format so far; a later, incompatible format gets a new number.
+constexpr int kFormatVersion = 1;
+
+// Turns the document tree into a description; structure and value types are checked
+// here, the meaning of the values by validateModel() afterwards.
+class ModelReader {
+public:
+    explicit ModelReader(std::string file) : file_(std::move(file)) {}
+
+    ModelDescription read(const XMLElement& root) const {
+        xml::checkAttributes(file_, root, {"name", "version"});
+        xml::checkChildren(file_, root, {"units", "bodies", "joint", "ligaments", "contacts", "load", "solver"});
+        const int version = xml::optionalInt(file_, root, "version", kFormatVersion);
+        if (version != kFormatVersion)
+            xml::fail(file_, root,
+                      "unsupported format version " + std::to_string(version) + " (this program reads version " +
+                          std::to_string(kFormatVersion) + ")");
+
+        ModelDescription model;
+        model.name = xml::optionalString(file_, root, "name", "");
+        model.source_file = file_;
+        readUnits(xml::requiredChild(file_, root, "units"));
+        model.bodies = readBodies(xml::requiredChild(file_, root, "bodies"));
+        model.joint = readJoint(xml::requiredChild(file_, root, "joint"));
+        model.ligaments = readLigaments(xml::requiredChild(file_, root, "ligaments"));
+        if (const XMLElement* contacts = xml::optionalChild(file_, root, "contacts"))
+            model.contacts = readContacts(*contacts);
+        if (const XMLElement* load = xml::optionalChild(file_, root, "load")) model.load = readLoad(*load);
+        if (const XMLElement* solver = xml::optionalChild(file_, root, "solver")) model.solver = readSolver(*solver);
+        return model;
+    }
+
+private:
+    // The units are fixed; declaring them makes a file written in other units fail
+    // loudly instead of being read a thousand times off.
+    void readUnits(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"length", "force", "moment", "modulus"});
+        xml::checkChildren(file_, e, {});
+        requireUnit(e, "length", {"mm"});
+        requireUnit(e, "force", {"N"});
+        requireUnit(e, "moment", {"N*m", "N.m", "N\xC2\xB7m"});  // the last is N·m in UTF-8
+        requireUnit(e, "modulus", {"MPa"});
+    }
+
+    void requireUnit(const XMLElement& e, const char* quantity, xml::Names accepted) const {
+        const std::string unit = xml::requiredString(file_, e, quantity);
+        for (const char* a : accepted)
+            if (unit == a) return;
+        xml::fail(file_, e,
+                  "unsupported " + std::string(quantity) + " unit '" + unit + "' on <units> (it must be '" +
+                      *accepted.begin() + "')");
+    }
+
+    std::vector<Body> readBodies(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {});
+        xml::checkChildren(file_, e, {"body"});
+        std::vector<Body> bodies;
+        for (const XMLElement* b : xml::children(e, "body")) {
+            xml::checkAttributes(file_, *b, {"name", "fixed"});
+            xml::checkChildren(file_, *b, {});
+            Body body;
+            body.name = xml::requiredString(file_, *b, "name");
+            body.fixed = xml::optionalBool(file_, *b, "fixed", false);
+            body.line = b->GetLineNum();
+            bodies.push_back(body);
+        }
+        return bodies;
+    }
+
+    Joint readJoint(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"type", "parent", "child"});
+        xml::checkChildren(file_, e, {});
+        Joint joint;
+        const std::string type = xml::requiredString(file_, e, "type");
+        if (type == "planar")
+            joint.type = JointType::Planar;
+        else if (type == "free")
+            joint.type = JointType::Free;
+        else
+            xml::fail(file_, e, "unknown joint type '" + type + "' (expected 'planar' or 'free')");
+        joint.parent = xml::requiredString(file_, e, "parent");
+        joint.child = xml::requiredString(file_, e, "child");
+        joint.line = e.GetLineNum();
+        return joint;
+    }
+
+    std::vector<Ligament> readLigaments(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {});
+        xml::checkChildren(file_, e, {"ligament"});
+        std::vector<Ligament> ligaments;
+        for (const XMLElement* l : xml::children(e, "ligament")) ligaments.push_back(readLigament(*l));
+        return ligaments;
+    }
+
+    Ligament readLigament(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"name", "A", "B", "slack_factor", "slack_length"});
+        xml::checkChildren(file_, e, {"origin", "insertion"});
+        Ligament l;
+        l.name = xml::requiredString(file_, e, "name");
+        l.A_N = xml::requiredDouble(file_, e, "A");
+        l.B = xml::requiredDouble(file_, e, "B");
+        const bool factor = xml::hasAttribute(e, "slack_factor");
+        const bool length = xml::hasAttribute(e, "slack_length");
+        if (factor && length)
+            xml::fail(file_, e, "ligament '" + l.name + "' gives both slack_factor and slack_length (give one)");
+        if (length) {
+            l.slack_kind = SlackKind::Length;
+            l.slack_value = xml::requiredDouble(file_, e, "slack_length");
+        } else {
+            l.slack_kind = SlackKind::Factor;
+            l.slack_value = xml::optionalDouble(file_, e, "slack_factor", 1.0);
+        }
+        l.origin = readAttachment(xml::requiredChild(file_, e, "origin"));
+        l.insertion = readAttachment(xml::requiredChild(file_, e, "insertion"));
+        l.line = e.GetLineNum();
+        return l;
+    }
+
+    Attachment readAttachment(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"body", "x", "y", "z"});
+        xml::checkChildren(file_, e, {});
+        Attachment a;
+        a.body = xml::requiredString(file_, e, "body");
+        a.point_mm = readPoint(e);
+        a.line = e.GetLineNum();
+        return a;
+    }
+
+    // x and y are required; z may be left out, as a planar model does not use it.
+    Eigen::Vector3d readPoint(const XMLElement& e) const {
+        return {xml::requiredDouble(file_, e, "x"), xml::requiredDouble(file_, e, "y"),
+                xml::optionalDouble(file_, e, "z", 0.0)};
+    }
+
+    std::vector<ContactPair> readContacts(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {});
+        xml::checkChildren(file_, e, {"contact"});
+        std::vector<ContactPair> contacts;
+        for (const XMLElement* c : xml::children(e, "contact")) contacts.push_back(readContact(*c));
+        return contacts;
+    }
+
+    ContactPair readContact(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"name"});
+        xml::checkChildren(file_, e, {"concave", "convex"});
+        ContactPair p;
+        p.name = xml::requiredString(file_, e, "name");
+        p.line = e.GetLineNum();
+
+        std::vector<Sphere> spheres;
+        for (const XMLElement* s = e.FirstChildElement(); s; s = s->NextSiblingElement())
+            spheres.push_back(readSphere(*s));
+        const std::string who = "contact '" + p.name + "'";
+        if (spheres.size() != 2)
+            xml::fail(file_, e,
+                      who + " must have exactly two spheres, <concave> and <convex> or two <convex> (got " +
+                          std::to_string(spheres.size()) + ")");
+        if (spheres[0].concave && spheres[1].concave)
+            throw InputError(file_, spheres[1].line, who + " cannot have two concave spheres");
+        // The concave sphere comes first, whatever the order in the file.
+        if (spheres[1].concave) std::swap(spheres[0], spheres[1]);
+        p.first = spheres[0];
+        p.second = spheres[1];
+        return p;
+    }
+
+    Sphere readSphere(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"body", "x", "y", "z", "radius", "E", "nu"});
+        xml::checkChildren(file_, e, {});
+        Sphere s;
+        s.body = xml::requiredString(file_, e, "body");
+        s.centre_mm = readPoint(e);
+        s.radius_mm = xml::requiredDouble(file_, e, "radius");
+        s.E_MPa = xml::requiredDouble(file_, e, "E");
+        s.nu = xml::requiredDouble(file_, e, "nu");
+        s.concave = std::strcmp(e.Name(), "concave") == 0;
+        s.line = e.GetLineNum();
+        return s;
+    }
+
+    Load readLoad(const XMLElement& e) const {
+        xml::checkAttributes(file_, e,
+                             {"moment_min", "moment_max", "steps", "axis_x", "axis_y", "axis_z", "moment_x", "moment_y",
+                              "moment_z", "force_x", "force_y", "force_z"});
+        xml::checkChildren(file_, e, {});
+        Load l;  // its defaults are the format's defaults
+        l.moment_min_Nm = xml::optionalDouble(file_, e, "moment_min", l.moment_min_Nm);
+        l.moment_max_Nm = xml::optionalDouble(file_, e, "moment_max", l.moment_max_Nm);
+        l.steps = xml::optionalInt(file_, e, "steps", l.steps);
+        l.sweep_axis = readVector(e, "axis_", l.sweep_axis);
+        l.constant_moment_Nm = readVector(e, "moment_", l.constant_moment_Nm);
+        l.constant_force_N = readVector(e, "force_", l.constant_force_N);
+        l.line = e.GetLineNum();
+        return l;
+    }
+
+    // The attributes prefix+x, prefix+y, prefix+z, each defaulting to its component of `fallback`.
+    Eigen::Vector3d readVector(const XMLElement& e, const std::string& prefix, const Eigen::Vector3d& fallback) const {
+        return {xml::optionalDouble(file_, e, (prefix + "x").c_str(), fallback.x()),
+                xml::optionalDouble(file_, e, (prefix + "y").c_str(), fallback.y()),
+                xml::optionalDouble(file_, e, (prefix + "z").c_str(), fallback.z())};
+    }
+
+    SolverSettings readSolver(const XMLElement& e) const {
+        xml::checkAttributes(
+            file_, e, {"tolerance", "newton_iterations", "assembler_iterations", "ipopt_iterations", "subdivisions"});
+        xml::checkChildren(file_, e, {});
+        SolverSettings s;  // its defaults are the format's defaults
+        s.tolerance = xml::optionalDouble(file_, e, "tolerance", s.tolerance);
+        s.max_newton_iterations = xml::optionalInt(file_, e, "newton_iterations", s.max_newton_iterations);
+        s.max_assembler_iterations = xml::optionalInt(file_, e, "assembler_iterations", s.max_assembler_iterations);
+        s.max_ipopt_iterations = xml::optionalInt(file_, e, "ipopt_iterations", s.max_ipopt_iterations);
+        s.max_subdivisions = xml::optionalInt(file_, e, "subdivisions", s.max_subdivisions);
+        s.line = e.GetLineNum();
+        return s;
+    }
+
+    std::string file_;
+};
+
+}  // namespace
+
+ModelDescription readModelString(const std::string& xml, const std::string& name_for_messages) {
+    tinyxml2::XMLDocument doc;
+    const XMLElement& root = xml::parseDocument(doc, xml, name_for_messages, "ankle_model");
+    ModelDescription model = ModelReader(name_for_messages).read(root);
+    validateModel(model);
+    return model;
+}
+
+ModelDescription readModelFile(const std::string& path) { return readModelString(xml::readInputFile(path), path); }
+
+}  // namespace ankle
