@@ -18,6 +18,16 @@ if(ANKLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer: every target is compiled with coverage and ASan+UBSan; the fuzzers in
+# tests/fuzz link libFuzzer's main. Build only them (.ci/fuzz): they need no Simbody.
+if(ANKLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ANKLE_FUZZ needs clang and libFuzzer (./install-deps.sh --fuzz); configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: Debian 12 packages only (install-deps.sh installs them).
 find_package(Simbody REQUIRED)
@@ -33,6 +43,9 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(model)
 add_subdirectory(xml)
 add_subdirectory(app)
+if(ANKLE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

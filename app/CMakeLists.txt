@@ -6,8 +6,35 @@ add_library(ankle_app
   model_source.cpp
   solve_command.cpp
 )
+# The prestrain study (issue 3): generation, evaluation, records, summary, runner.
+target_sources(ankle_app PRIVATE
+  study/study_types.cpp
+  study/candidate_random.cpp
+  study/candidate_generator.cpp
+  study/error_metric.cpp
+  study/variant_sweep.cpp
+  study/candidate_evaluator.cpp
+  study/json_reader.cpp
+  study/candidate_record_json.cpp
+  study/candidate_file.cpp
+  study/study_summary.cpp
+  study/base_response.cpp
+  study/study_plan.cpp
+  study/study_manifest.cpp
+  study/study_progress.cpp
+  study/parallel_evaluation.cpp
+  study/study_runner.cpp
+  study/study_merge.cpp
+  study/allocator_tuning.cpp
+  study/mumps_lock.cpp
+  study_command.cpp
+  bench_study_command.cpp
+)
 target_include_directories(ankle_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ankle_app PUBLIC ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
+target_link_libraries(ankle_app PUBLIC ${CMAKE_DL_LIBS})  # study/mumps_lock.cpp: dlsym
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)
+# The study report (issue 3): report.md and its figures, drawn with gnuplot.
+target_sources(ankle_app PRIVATE study/study_report.cpp study/gnuplot.cpp)

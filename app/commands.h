@@ -11,5 +11,8 @@ struct CommandResult {
 };
 
 void addSolveCommand(CLI::App& app, CommandResult& result);
+void addStudyCommand(CLI::App& app, CommandResult& result);
+void addMergeCommand(CLI::App& app, CommandResult& result);
+void addBenchStudyCommand(CLI::App& app, CommandResult& result);
 
 }  // namespace ankle

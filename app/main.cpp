@@ -10,6 +10,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     ankle::CommandResult result;
     ankle::addSolveCommand(app, result);
+    ankle::addStudyCommand(app, result);
+    ankle::addMergeCommand(app, result);
+    ankle::addBenchStudyCommand(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -13,6 +13,37 @@
 namespace ankle {
 namespace {
 
+// The table shows at most 11 of the load steps; every failed one is listed here, runs of
+// neighbouring steps that failed alike on one line.
+void printFailures(const SweepResult& sweep) {
+    const auto why = [](const Equilibrium& e) {
+        std::string s = std::string(reasonName(e.reason)) + ", last path tried: " + pathName(e.path);
+        if (!e.detail.empty()) s += " (" + e.detail + ")";
+        return s;
+    };
+    int failed = 0;
+    for (const SweepPoint& p : sweep.points) failed += !p.equilibrium.solved;
+    if (!sweep.rest.solved) std::printf("the rest location did not solve: %s\n", why(sweep.rest).c_str());
+    if (failed == 0) return;
+    std::printf("%d of %zu load steps did not solve:\n", failed, sweep.points.size());
+    const std::size_t n = sweep.points.size();
+    for (std::size_t i = 0; i < n;) {
+        if (sweep.points[i].equilibrium.solved) {
+            ++i;
+            continue;
+        }
+        const std::string reason = why(sweep.points[i].equilibrium);
+        std::size_t j = i + 1;
+        while (j < n && !sweep.points[j].equilibrium.solved && why(sweep.points[j].equilibrium) == reason) ++j;
+        if (j - i == 1)
+            std::printf("  M = %.3f N*m: %s\n", sweep.points[i].moment_Nm, reason.c_str());
+        else
+            std::printf("  M = %.3f to %.3f N*m (%zu steps): %s\n", sweep.points[i].moment_Nm,
+                        sweep.points[j - 1].moment_Nm, j - i, reason.c_str());
+        i = j;
+    }
+}
+
 void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     const Equilibrium& rest = sweep.rest;
     const JointAngles a = jointAngles(rest.pose);
@@ -36,6 +67,7 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
                     jointAngles(e.pose).flexion_deg - a.flexion_deg, e.pose.p_mm.x(), e.pose.p_mm.y(), e.residual,
                     pathName(e.path));
     }
+    printFailures(sweep);
 }
 
 int runSolve(const std::string& model_path, const std::string& out_dir) {

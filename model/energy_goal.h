@@ -1,6 +1,13 @@
 // The Assembler's goal for statics: the total potential energy of the joint, with its
-// analytic gradient (minus the generalized forces), so that Simbody's Assembler finds
-// the equilibrium as the energy minimum.
+// analytic gradient, so that Simbody's Assembler finds the equilibrium as the energy
+// minimum.
+//
+// Planar joint: the energy itself, whose gradient is minus the generalized forces.
+// Free joint: a constant 3D moment has no potential, so the goal is the energy V of the
+// load anchored at the start pose (model/anchored_load.h), passed through the positive,
+// increasing map s·(y + √(1 + y²)), y = (V − V(P0))/s: it has V's minimisers and stays
+// positive, as the Assembler requires of a goal (it rejects a negative one and stops at
+// once on one below its tolerance squared).
 #pragma once
 
 #include <Simbody.h>
@@ -11,18 +18,25 @@ namespace ankle {
 
 class EnergyGoal : public SimTK::AssemblyCondition {
 public:
-    EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm)
-        : SimTK::AssemblyCondition("joint potential energy"), loads_(loads), moving_(moving),
-          sweep_moment_Nm_(sweep_moment_Nm) {}
+    // `anchor`: the pose the Assembler starts from (used by a free joint only).
+    EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm,
+               const Pose& anchor);
 
     int calcGoal(const SimTK::State& state, SimTK::Real& goal) const override;
     int calcGoalGradient(const SimTK::State& state, SimTK::Vector& gradient) const override;
 
 private:
+    // Free joint: the goal and its gradient with respect to the mobilities.
+    double anchoredGoal(const Pose& pose, GenVector* dgoal_du) const;
+
     const GeneralizedLoads& loads_;
     SimTK::MobilizedBody moving_;
     double sweep_moment_Nm_;
+    Pose anchor_;
+    double scale_Nmm_ = 1;   // s
+    double start_Nmm_ = 0;   // V(P0)
     mutable GeneralizedState at_;
+    mutable ForceEvaluation eval_;
 };
 
 }  // namespace ankle

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "model/joint_forces.h"
 
@@ -21,7 +22,17 @@ struct GeneralizedState {
 
 class GeneralizedLoads {
 public:
-    GeneralizedLoads(const JointForces& forces, const MotionMap& H) : forces_(forces), H_(H) {}
+    GeneralizedLoads(const JointForces& forces, const MotionMap& H) : forces_(forces), H_(H) {
+        // Both of the joint's mobilizers pick components of the displacement: then Hᵀ·w
+        // and Hᵀ·dW·H are gathers, not products.
+        for (int j = 0; j < H_.cols(); ++j) {
+            Eigen::Index row = 0;
+            const bool unit = H_.col(j).cwiseAbs().maxCoeff(&row) == 1.0 && H_.col(j).cwiseAbs().sum() == 1.0 &&
+                              H_(row, j) == 1.0;
+            selection_.push_back(unit ? static_cast<int>(row) : -1);
+            if (!unit) selects_ = false;
+        }
+    }
 
     int dofs() const { return static_cast<int>(H_.cols()); }
     const MotionMap& motionMap() const { return H_; }
@@ -29,8 +40,19 @@ public:
 
     void at(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out, bool with_stiffness) const {
         forces_.evaluate(pose, sweep_moment_Nm, eval_, with_stiffness);
-        out.Q.noalias() = H_.transpose() * eval_.wrench;
-        if (with_stiffness) out.K.noalias() = -(H_.transpose() * eval_.dwrench * H_);
+        const int n = dofs();
+        if (selects_) {
+            out.Q.resize(n);
+            for (int i = 0; i < n; ++i) out.Q[i] = eval_.wrench[selection_[i]];
+            if (with_stiffness) {
+                out.K.resize(n, n);
+                for (int j = 0; j < n; ++j)
+                    for (int i = 0; i < n; ++i) out.K(i, j) = -eval_.dwrench(selection_[i], selection_[j]);
+            }
+        } else {
+            out.Q.noalias() = H_.transpose() * eval_.wrench;
+            if (with_stiffness) out.K.noalias() = -(H_.transpose() * eval_.dwrench * H_);
+        }
         out.energy_Nmm = eval_.elastic_energy_Nmm + forces_.loadPotential(pose, sweep_moment_Nm);
     }
 
@@ -43,6 +65,8 @@ public:
 private:
     const JointForces& forces_;
     const MotionMap& H_;
+    std::vector<int> selection_;  // the displacement component of each mobility
+    bool selects_ = true;
     mutable ForceEvaluation eval_;
 };
 

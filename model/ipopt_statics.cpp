@@ -4,11 +4,22 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "model/anchored_load.h"
+
 namespace ankle {
 namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+// The box that confines one free-joint solve about its anchor: the anchored load's
+// potential is single-valued only while the rotation from the anchor stays below π, and
+// where nothing is loaded yet (zero stiffness) it keeps the first steps finite. It is a
+// penalty, zero inside the box and cubic outside it, rather than bounds: with bounds the
+// barrier costs Ipopt iterations even at a start that is already the minimum.
+constexpr double kRotationBox_rad = 1.0;  // per component, so |φ| ≤ √3 < π inside
+constexpr double kTranslationBox_mm = 10.0;
+constexpr double kBoxStiffness = 1e3;      // × the load's energy scale, per (box width)³
 
 class EnergyNlp : public Ipopt::TNLP {
 public:
@@ -90,11 +101,124 @@ private:
     GeneralizedState at_;
 };
 
+// A free joint: the energy V = E_elastic + U of the load anchored at the start
+// (model/anchored_load.h) over x, the pose being start.displaced(H x). Then φ = (H x)_ω,
+// U = −w_ext·(H x) is linear in x, and dV/dx = −Hᵀ([J_l(φ)ᵀ m_el; f_el] + w_ext) with
+// [m_el; f_el] the elastic wrench. The Hessian is the symmetrised stiffness carried by
+// the same map (the curvature of the exponential map is left out).
+class AnchoredEnergyNlp : public Ipopt::TNLP {
+public:
+    AnchoredEnergyNlp(const GeneralizedLoads& loads, const Pose& start, double moment_Nm)
+        : loads_(loads), start_(start), moment_Nm_(moment_Nm), n_(loads.dofs()),
+          w_ext_(loads.forces().externalWrench(moment_Nm)), box_(n_) {
+        for (int i = 0; i < n_; ++i)
+            box_[i] = loads.motionMap().col(i).head<3>().squaredNorm() > 0 ? kRotationBox_rad : kTranslationBox_mm;
+        box_stiffness_Nmm_ = kBoxStiffness * (w_ext_.head<3>().norm() * kRotationBox_rad +
+                                              w_ext_.tail<3>().norm() * kTranslationBox_mm + 1.0);
+    }
+
+    bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+        n = n_;
+        m = 0;
+        nnz_jac_g = 0;
+        nnz_h_lag = n_ * (n_ + 1) / 2;
+        style = C_STYLE;
+        return true;
+    }
+    bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
+        for (Index i = 0; i < n; ++i) {
+            x_l[i] = -2e19;  // Ipopt's "no bound"; the box is a penalty
+            x_u[i] = 2e19;
+        }
+        return true;
+    }
+    bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+        for (Index i = 0; i < n; ++i) x[i] = 0;
+        return true;
+    }
+    bool eval_f(Index, const Number* x, bool new_x, Number& f) override {
+        update(x, new_x);
+        f = value_;
+        return std::isfinite(f);
+    }
+    bool eval_grad_f(Index n, const Number* x, bool new_x, Number* g) override {
+        update(x, new_x);
+        for (Index i = 0; i < n; ++i) g[i] = gradient_[i];
+        return gradient_.allFinite();
+    }
+    bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+    bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
+    bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index,
+                Index* iRow, Index* jCol, Number* values) override {
+        Index k = 0;
+        if (values == nullptr) {
+            for (Index i = 0; i < n; ++i)
+                for (Index j = 0; j <= i; ++j, ++k) {
+                    iRow[k] = i;
+                    jCol[k] = j;
+                }
+            return true;
+        }
+        update(x, new_x);
+        for (Index i = 0; i < n; ++i)
+            for (Index j = 0; j <= i; ++j, ++k) values[k] = obj_factor * hessian_(i, j);
+        return hessian_.allFinite();
+    }
+    void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
+                           const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                           Ipopt::IpoptCalculatedQuantities*) override {
+        final_status = status;
+        GenVector dx = Eigen::Map<const Eigen::VectorXd>(x, n_);
+        final_pose = loads_.displaced(start_, dx);
+    }
+
+    Ipopt::SolverReturn final_status = Ipopt::INTERNAL_ERROR;
+    Pose final_pose;
+
+private:
+    void update(const Number* x, bool new_x) {
+        if (!new_x && evaluated_) return;
+        const GenVector dx = Eigen::Map<const Eigen::VectorXd>(x, n_);
+        const MotionMap& H = loads_.motionMap();
+        const Vector6 d = H * dx;
+        loads_.forces().evaluate(start_.displaced(d), moment_Nm_, eval_, true);
+        Matrix6 J = Matrix6::Identity();  // d displacement at the pose / d x
+        J.topLeftCorner<3, 3>() = leftJacobian(d.head<3>());
+        const Vector6 w_el = eval_.wrench - w_ext_;
+        value_ = eval_.elastic_energy_Nmm - w_ext_.dot(d);
+        gradient_.noalias() = -(H.transpose() * (J.transpose() * w_el + w_ext_));
+        const Matrix6 K = -0.5 * (eval_.dwrench + eval_.dwrench.transpose());
+        hessian_.noalias() = H.transpose() * (J.transpose() * K * J) * H;
+        // The box: c·s³ per mobility, s = |x_i|/b_i − 1 beyond the box (C² at its edge).
+        for (int i = 0; i < n_; ++i) {
+            const double s = std::abs(dx[i]) / box_[i] - 1;
+            if (!(s > 0)) continue;
+            const double c = box_stiffness_Nmm_;
+            value_ += c * s * s * s;
+            gradient_[i] += (dx[i] > 0 ? 1 : -1) * 3 * c * s * s / box_[i];
+            hessian_(i, i) += 6 * c * s / (box_[i] * box_[i]);
+        }
+        evaluated_ = true;
+    }
+
+    const GeneralizedLoads& loads_;
+    Pose start_;
+    double moment_Nm_;
+    int n_;
+    Vector6 w_ext_;
+    GenVector box_;              // half-widths of the box [rad or mm]
+    double box_stiffness_Nmm_;   // c
+    bool evaluated_ = false;
+    ForceEvaluation eval_;
+    double value_ = 0;
+    GenVector gradient_;
+    GenMatrix hessian_;
+};
+
 }  // namespace
 
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
-    Ipopt::SmartPtr<EnergyNlp> nlp = new EnergyNlp(loads, start, sweep_moment_Nm);
     // Setting up an application registers all of Ipopt's options, which costs far more
     // than a small solve: each thread keeps one.
     thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
@@ -113,9 +237,17 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
     }
     app->Options()->SetIntegerValue("max_iter", max_iterations);
     app->Options()->SetNumericValue("tol", tolerance);
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+    Ipopt::ApplicationReturnStatus status;
+    if (loads.forces().planar()) {
+        Ipopt::SmartPtr<EnergyNlp> nlp = new EnergyNlp(loads, start, sweep_moment_Nm);
+        status = app->OptimizeTNLP(nlp);
+        out.pose = nlp->final_pose;
+    } else {
+        Ipopt::SmartPtr<AnchoredEnergyNlp> nlp = new AnchoredEnergyNlp(loads, start, sweep_moment_Nm);
+        status = app->OptimizeTNLP(nlp);
+        out.pose = nlp->final_pose;
+    }
     out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-    out.pose = nlp->final_pose;
     out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
     out.status = "Ipopt status " + std::to_string(static_cast<int>(status));
     return out;

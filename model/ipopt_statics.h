@@ -1,6 +1,9 @@
 // Ipopt's path for ill-conditioned statics: the same energy minimisation as the
 // Assembler's, through Ipopt's C++ TNLP interface (its C interface clashes with the copy
-// of Ipopt inside Simbody's SimTKmath), with exact gradient and Hessian.
+// of Ipopt inside Simbody's SimTKmath). Planar joint: the total energy, with exact
+// gradient and Hessian, unbounded. Free joint: the energy of the load anchored at
+// `start` (model/anchored_load.h) with its exact gradient, kept within ±1 rad and ±10 mm
+// of `start` per mobility by a penalty that is zero inside that box.
 #pragma once
 
 #include "model/generalized_loads.h"
@@ -14,7 +17,7 @@ struct IpoptOutcome {
     std::string status;
 };
 
-// Minimises the energy over displacements from `start`; unbounded.
+// Minimises the energy over displacements from `start`.
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance);
 

@@ -88,14 +88,19 @@ void JointForces::evaluate(const Pose& pose, double sweep_moment_Nm, ForceEvalua
         out.wrench.tail<3>() += f;
         out.elastic_energy_Nmm += v.energy_Nmm;
         if (!with_derivative) continue;
-        // df/dx at the moving point, then carried to the displacement [δω; δv] (δx = δω × r + δv).
-        const Eigen::Matrix3d uu = u * u.transpose();
-        const Eigen::Matrix3d K = -v.stiffness_N_mm * uu - (v.tension_N / l) * (Eigen::Matrix3d::Identity() - uu);
+        // df/dx = a I + b u uᵀ at the moving point, carried to the displacement [δω; δv]
+        // (δx = δω × r + δv); every block is then a rank-one update.
+        const double a = -v.tension_N / l;
+        const double b = -a - v.stiffness_N_mm;
+        const Eigen::Vector3d w = r.cross(u);
         const Eigen::Matrix3d rx = cross(r);
-        const Eigen::Matrix3d Krx = K * rx;
-        out.dwrench.block<3, 3>(0, 0) += cross(f) * rx - rx * Krx;
-        out.dwrench.block<3, 3>(0, 3) += rx * K;
-        out.dwrench.block<3, 3>(3, 0) -= Krx;
+        Eigen::Matrix3d dtau_dw = r * f.transpose() - a * r * r.transpose() + b * w * w.transpose();
+        dtau_dw.diagonal().array() += a * r.squaredNorm() - f.dot(r);
+        out.dwrench.block<3, 3>(0, 0) += dtau_dw;
+        out.dwrench.block<3, 3>(0, 3) += a * rx + b * w * u.transpose();
+        out.dwrench.block<3, 3>(3, 0) += -a * rx + b * u * w.transpose();
+        Eigen::Matrix3d K = b * u * u.transpose();
+        K.diagonal().array() += a;
         out.dwrench.block<3, 3>(3, 3) += K;
     }
 }

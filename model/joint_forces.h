@@ -78,7 +78,8 @@ public:
     ElementReport report(const CentralElement& e, const Pose& pose) const;
 
     // The potential of the external load for the energy goal: −M·φ − F·p, with φ the
-    // rotation vector of R. Exact for a planar joint, where φ = θ ẑ.
+    // rotation vector of R. Exact for a planar joint, where φ = θ ẑ; a free joint's
+    // minimising paths use the anchored load of model/anchored_load.h instead.
     double loadPotential(const Pose& pose, double sweep_moment_Nm) const;
 
 private:

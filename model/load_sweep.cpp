@@ -39,7 +39,8 @@ public:
     }
 
 private:
-    // The tangent: K du = Hᵀ Δw_ext. Skipped where the stiffness is not positive definite.
+    // The tangent: K du = Hᵀ Δw_ext. Kept only where it lowers the residual at the new
+    // load: near a slack rest K is positive but tiny, and its tangent shoots far off.
     Pose predict(const Pose& from, double M0, double M1) const {
         const GeneralizedLoads& loads = solver_.loads();
         GeneralizedState at;
@@ -48,7 +49,13 @@ private:
         if (llt.info() != Eigen::Success) return from;
         const Vector6 dw = loads.forces().externalWrench(M1) - loads.forces().externalWrench(M0);
         const GenVector du = llt.solve(loads.motionMap().transpose() * dw);
-        return du.allFinite() ? loads.displaced(from, du) : from;
+        if (!du.allFinite()) return from;
+        const Pose predicted = loads.displaced(from, du);
+        GeneralizedState at_predicted;
+        loads.at(predicted, M1, at_predicted, false);
+        const double r_from = GeneralizedLoads::residualNorm(at.Q + loads.motionMap().transpose() * dw);
+        const double r_predicted = GeneralizedLoads::residualNorm(at_predicted.Q);
+        return r_predicted < r_from ? predicted : from;
     }
 
     StaticsSolver solver_;

@@ -51,6 +51,17 @@ GenVector dampingScale(const GenMatrix& K, const MotionMap& H) {
     return D;
 }
 
+// The smallest and largest eigenvalue of a symmetric matrix; fixed-size for the planar
+// joint's 3 × 3, which is on every point's path.
+Eigen::Vector2d eigenvalueRange(const GenMatrix& S) {
+    if (S.rows() == 3) {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Eigen::Matrix3d(S), Eigen::EigenvaluesOnly);
+        return {eig.eigenvalues().minCoeff(), eig.eigenvalues().maxCoeff()};
+    }
+    const Eigen::SelfAdjointEigenSolver<GenMatrix> eig(S, Eigen::EigenvaluesOnly);
+    return {eig.eigenvalues().minCoeff(), eig.eigenvalues().maxCoeff()};
+}
+
 }  // namespace
 
 Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iterations) const {
@@ -130,7 +141,7 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
         system_.setPose(start);
         SimTK::Assembler asmb(system_.system());
         asmb.setAccuracy(1e-12);
-        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M), 1.0);
+        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M, system_.pose()), 1.0);
         asmb.assemble(system_.state());
         iterations = asmb.getNumGoalEvals();
         system_.system().realize(system_.state(), SimTK::Stage::Position);
@@ -147,11 +158,22 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
 }
 
 Equilibrium StaticsSolver::ipopt(const Pose& start, double M) {
-    const IpoptOutcome o = minimiseWithIpopt(loads_, start, M, settings_.max_ipopt_iterations, 1e-12);
-    Equilibrium e = newton(o.pose, M, settings_.max_newton_iterations);
-    e.iterations += o.iterations;
+    // A free joint's energy is that of the load anchored at the start: when Newton steps
+    // do not finish from its minimum, it is re-anchored there and minimised again.
+    const int rounds = loads_.forces().planar() ? 1 : kIpoptRounds;
+    Pose anchor = start;
+    Equilibrium e;
+    int iterations = 0;
+    for (int round = 0; round < rounds; ++round) {
+        const IpoptOutcome o = minimiseWithIpopt(loads_, anchor, M, settings_.max_ipopt_iterations, 1e-12);
+        e = newton(o.pose, M, settings_.max_newton_iterations);
+        iterations += e.iterations + o.iterations;
+        if (!e.solved && e.detail.empty()) e.detail = o.status;
+        if (e.solved || !o.pose.p_mm.allFinite() || !o.pose.R.allFinite()) break;
+        anchor = o.pose;
+    }
+    e.iterations = iterations;
     e.path = SolverPath::Ipopt;
-    if (!e.solved && e.detail.empty()) e.detail = o.status;
     return e;
 }
 
@@ -166,9 +188,9 @@ void StaticsSolver::finish(Equilibrium& e, double M) const {
         e.min_eigenvalue = e.max_eigenvalue = 0;
         return;
     }
-    const Eigen::SelfAdjointEigenSolver<GenMatrix> eig(0.5 * (at.K + at.K.transpose()), Eigen::EigenvaluesOnly);
-    e.min_eigenvalue = eig.eigenvalues().minCoeff();
-    e.max_eigenvalue = eig.eigenvalues().maxCoeff();
+    const Eigen::Vector2d range = eigenvalueRange(0.5 * (at.K + at.K.transpose()));
+    e.min_eigenvalue = range[0];
+    e.max_eigenvalue = range[1];
     if (e.solved && e.residual >= settings_.tolerance) {
         e.solved = false;
         e.reason = FailureReason::NoConvergence;
@@ -206,13 +228,6 @@ Equilibrium StaticsSolver::solve(const Pose& start, double M) {
         if (i.solved || !e.solved) e = i;
     }
     e.iterations = iterations;
-    // The configuration Simbody's mobilizer realizes; re-checked only if it moved.
-    const Pose realized = system_.setPose(e.pose);
-    system_.setSweepMoment(M);
-    if (!realized.R.isApprox(e.pose.R, 1e-14) || !realized.p_mm.isApprox(e.pose.p_mm, 1e-14)) {
-        e.pose = realized;
-        finish(e, M);
-    }
     return e;
 }
 

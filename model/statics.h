@@ -5,7 +5,10 @@
 // from a good start); Simbody's Assembler minimising the potential energy, finished by
 // Newton steps; Ipopt minimising the same energy, finished by Newton steps. Ipopt also
 // takes every point whose stiffness is near-singular (the strain-free rest, where each
-// cable sits exactly at slack and each contact just touches).
+// cable sits exactly at slack and each contact just touches). For a free joint the
+// energy is that of the external load anchored at the path's start
+// (model/anchored_load.h): a constant 3D moment has no potential of its own. Every path
+// ends on the same test, Σ|Q_i| < tolerance over all the joint's mobilities.
 #pragma once
 
 #include <string>
@@ -46,7 +49,8 @@ public:
     StaticsSolver(AnkleSystem& system, const SolverSettings& settings);
 
     // The equilibrium nearest `start` at sweep moment M [N·m], by every path needed.
-    // On return the system's state holds the solution (or the best point found).
+    // The system's state is left as it was, except where the Assembler path worked on it;
+    // AnkleSystem::setPose(e.pose) realizes the solution.
     Equilibrium solve(const Pose& start, double sweep_moment_Nm);
 
     // The single paths, each finished by Newton steps, usable alone.
@@ -56,6 +60,8 @@ public:
 
     // The stiffness's eigenvalues are near-singular when min ≤ this × max.
     static constexpr double kNearSingular = 1e-9;
+    // Free joint: Ipopt minimisations, each anchored where the last ended, before giving up.
+    static constexpr int kIpoptRounds = 3;
 
     const GeneralizedLoads& loads() const { return loads_; }
     const SolverSettings& settings() const { return settings_; }

@@ -57,7 +57,8 @@ double slackLength(const ModelDescription& model, const Ligament& ligament) {
 void validateModel(const ModelDescription& model) {
     const Checker c{model};
 
-    if (model.bodies.size() != 2) c.fail(model.joint.line, "a model needs exactly two bodies (got " +
+    const int extra_body_line = model.bodies.size() > 2 ? model.bodies[2].line : model.joint.line;
+    if (model.bodies.size() != 2) c.fail(extra_body_line, "a model needs exactly two bodies (got " +
                                                              std::to_string(model.bodies.size()) + ")");
     std::set<std::string> names;
     int fixed = 0;

@@ -10,3 +10,25 @@ ankle_test(test_force_laws test_force_laws.cpp)
 ankle_test(test_joint_forces test_joint_forces.cpp)
 ankle_test(test_statics test_statics.cpp)
 ankle_test(test_response_table test_response_table.cpp)
+ankle_test(test_study_report test_study_report.cpp)
+# The prestrain study (issue 3).
+ankle_test(test_study_generation test_study_generation.cpp)
+ankle_test(test_error_metric test_error_metric.cpp)
+ankle_test(test_study_reader test_study_reader.cpp)
+ankle_test(test_study_run test_study_run.cpp)
+# Bad input and solver failures through the command line (issue 4): python3 scripts that
+# run the built program on tests/invalid/ and on a model that cannot be solved.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_invalid_inputs
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_invalid_inputs.py --ankle $<TARGET_FILE:ankle>
+                   --corpus ${CMAKE_CURRENT_SOURCE_DIR}/invalid --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
+  add_test(NAME cli_solver_failures
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_solver_failures.py --ankle $<TARGET_FILE:ankle>
+                   --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
+  set_tests_properties(cli_invalid_inputs cli_solver_failures PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures) are not run")
+endif()
+ankle_test(test_free_joint test_free_joint.cpp)
+ankle_test(test_xml_input test_xml_input.cpp)

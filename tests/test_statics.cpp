@@ -46,8 +46,10 @@ TEST_F(StaticsPaths, SolveReportsResidualEigenvaluesAndPath) {
     EXPECT_LT(e.residual, model_.solver.tolerance);
     EXPECT_GT(e.min_eigenvalue, 0);
     EXPECT_NE(e.path, SolverPath::None);
-    // The system's state holds the solution.
-    EXPECT_NEAR(jointAngles(system_.pose()).flexion_deg, jointAngles(e.pose).flexion_deg, 1e-12);
+    // Simbody's Planar mobilizer realizes the solution's pose exactly.
+    const Pose realized = system_.setPose(e.pose);
+    EXPECT_TRUE(realized.R.isApprox(e.pose.R, 1e-14));
+    EXPECT_TRUE(realized.p_mm.isApprox(e.pose.p_mm, 1e-14));
 }
 
 TEST_F(StaticsPaths, StrainFreeRestGoesToIpopt) {

@@ -10,3 +10,8 @@ target_link_libraries(ankle_xml PUBLIC ankle_description tinyxml2::tinyxml2 Eige
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/planar_ankle.xml ANKLE_DEFAULT_MODEL_XML)
 configure_file(default_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_model.cpp @ONLY)
 target_sources(ankle_xml PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_model.cpp)
+# The prestrain study: its reader, and the default study (xml/study_table1.xml) embedded.
+target_sources(ankle_xml PRIVATE study_reader.cpp)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/study_table1.xml ANKLE_DEFAULT_STUDY_XML)
+configure_file(default_study.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_study.cpp @ONLY)
+target_sources(ankle_xml PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_study.cpp)

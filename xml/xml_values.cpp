@@ -1,5 +1,6 @@
 #include "xml/xml_values.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <climits>
@@ -153,6 +154,63 @@ std::string detail(const tinyxml2::XMLDocument& doc) {
     return " (" + d + ")";
 }
 
+// The characters XML 1.0 allows (its production Char).
+bool xmlChar(unsigned long c) {
+    return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
+           (c >= 0x10000 && c <= 0x10FFFF);
+}
+
+// tinyxml2 decodes a character reference to whatever it stands for, and one that
+// stands for NUL (&#0;, &#x;, or a number that wraps around) silently cuts the value
+// short: A="10&#0;junk" would read as 10. XML does not allow such references, so
+// they are refused here, before parsing. Comments, CDATA sections and processing
+// instructions are skipped: tinyxml2 does not decode references inside them.
+void checkCharacterReferences(const std::string& text, const std::string& file) {
+    const auto skipPast = [&text](std::size_t from, const char* end) {
+        const std::size_t at = text.find(end, from);
+        return at == std::string::npos ? text.size() : at + std::strlen(end);
+    };
+    std::size_t i = 0;
+    while (i < text.size()) {
+        if (text.compare(i, 4, "<!--") == 0) {
+            i = skipPast(i + 4, "-->");
+        } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+            i = skipPast(i + 9, "]]>");
+        } else if (text.compare(i, 2, "<?") == 0) {
+            i = skipPast(i + 2, "?>");
+        } else if (text.compare(i, 2, "&#") == 0) {
+            // tinyxml2's grammar: &#DIGITS; or &#xHEXDIGITS; (lower-case x); anything else stays text.
+            const bool hex = i + 2 < text.size() && text[i + 2] == 'x';
+            std::size_t j = i + (hex ? 3 : 2);
+            unsigned long value = 0;
+            bool digits = false, too_large = false;
+            for (; j < text.size(); ++j) {
+                const char c = text[j];
+                int d = -1;
+                if (c >= '0' && c <= '9') d = c - '0';
+                else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
+                else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
+                if (d < 0) break;
+                digits = true;
+                value = value * (hex ? 16 : 10) + static_cast<unsigned long>(d);
+                if (value > 0x10FFFF) {  // no overflow, however many digits follow
+                    too_large = true;
+                    value = 0x110000;
+                }
+            }
+            if (j < text.size() && text[j] == ';' && (!digits || too_large || !xmlChar(value))) {
+                const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+                throw InputError(file, line,
+                                 "malformed XML: the character reference '" + excerpt(text.substr(i, j + 1 - i)) +
+                                     "' does not stand for a character that XML allows");
+            }
+            i = j;
+        } else {
+            ++i;
+        }
+    }
+}
+
 }  // namespace
 
 std::string readInputFile(const std::string& path) {
@@ -184,16 +242,30 @@ std::string readInputFile(const std::string& path) {
 const tinyxml2::XMLElement& parseDocument(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file,
                                           const char* root_name) {
     const std::string expected = "<" + std::string(root_name) + ">";
+    // A byte-order mark of UTF-16 (a text editor's "Unicode"); tinyxml2 reads UTF-8 only.
+    if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
+        throw InputError(file, 0, "the file is encoded in UTF-16; save it as UTF-8");
     // tinyxml2 would stop at the first NUL and report something misleading.
     if (text.find('\0') != std::string::npos)
         throw InputError(file, 0, "the file contains NUL bytes: it is a binary file, not XML");
     if (blank(text)) throw InputError(file, 0, "the file is empty (expected an " + expected + " document)");
+    checkCharacterReferences(text, file);
 
     const tinyxml2::XMLError error = doc.Parse(text.data(), text.size());
     if (error == tinyxml2::XML_ERROR_EMPTY_DOCUMENT)
         throw InputError(file, 0, "the file contains no XML element (expected an " + expected + " document)");
-    if (error != tinyxml2::XML_SUCCESS)
-        throw InputError(file, doc.ErrorLineNum(), "malformed XML: " + explain(error) + detail(doc));
+    if (error != tinyxml2::XML_SUCCESS) {
+        // A file cut short (a copy or a generator that died) fails on its last line,
+        // in whatever construct the cut fell; say so rather than only what broke.
+        const int last_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')) -
+                              (text.back() == '\n' ? 1 : 0);
+        const std::string_view end = trimmed(text);
+        const bool cut_short = doc.ErrorLineNum() == last_line && text.find('<') != std::string::npos &&
+                               !end.empty() && end.back() != '>';
+        throw InputError(file, doc.ErrorLineNum(),
+                         "malformed XML: " + explain(error) + detail(doc) +
+                             (cut_short ? "; the file ends on this line: is it truncated?" : ""));
+    }
 
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (!root) throw InputError(file, 0, "the file contains no XML element (expected an " + expected + " document)");

@@ -31,10 +31,24 @@ struct StudyDescription {
     bool perturb_geometry = true;
     bool perturb_materials = true;
     bool perturb_radii = false;
+
+    // The texts the description was read from, kept so that a shard's manifest can rebuild
+    // it anywhere (merge, resume) and so that a changed input is noticed.
+    std::string study_xml;
+    std::string base_model_xml;
 };
 
 // The approaches' names, in the order of their curves and errors.
 std::vector<std::string> approachNames(int random_approaches);  // "strain-free", "2% shortening", "random #0", ...
+
+// How one variant's sweep (its rest location and every load step) went in the solver.
+struct SolverStats {
+    int solves = 0;       // equilibria computed, halved load steps included
+    int iterations = 0;   // over every path tried
+    int newton = 0, assembler = 0, ipopt = 0;  // points (rest included) solved by each path
+    int max_subdivisions = 0;
+    double max_residual = 0;  // over the solved points [N + N·mm]
+};
 
 // A response curve: Δθ [deg] from the variant's own rest location at each load step.
 struct Curve {
@@ -47,6 +61,7 @@ struct CandidateRecord {
     bool accepted = false;
     std::string reject_reason;   // empty if accepted
     std::string failed_variant;  // "reference", an approach name, or "geometry"
+    std::string reject_detail;   // where it failed: the load step, or validateModel's message
 
     ModelDescription model;            // the perturbed model with the reference slack lengths
     std::vector<double> slack_mm;      // reference slack lengths, per ligament
@@ -56,6 +71,17 @@ struct CandidateRecord {
     std::vector<Curve> approaches;     // in approachNames() order
     std::vector<double> error_deg;     // mean |Δθ_approach − Δθ_reference| over the load steps
     int solves = 0;                    // equilibria computed for this candidate
+
+    // Added for the records: everything below is written to candidates.jsonl and read back.
+    std::vector<double> rest_length_mm;                 // l0 per ligament at the reference rest
+    // The rest location's out-of-plane part, for a free joint (zero for a planar one).
+    double rest_inversion_deg = 0, rest_internal_rotation_deg = 0, rest_z_mm = 0;
+    std::vector<std::vector<double>> approach_slack_mm; // per approach evaluated, per ligament
+    SolverStats reference_stats;
+    std::vector<SolverStats> approach_stats;            // per approach evaluated (the failed one included)
+    // The approaches are evaluated in order and a rejected candidate stops at its failed
+    // variant, so `approaches`, `approach_slack_mm` and `approach_stats` may be shorter than
+    // approachNames() (and `error_deg` holds only the solved approaches' errors).
 };
 
 // What summary.json and the report's tables hold, per run (computed from the records).
@@ -87,6 +113,11 @@ struct StudySummary {
     int candidates = 0;
     int accepted = 0;
     double success_ratio = 0;
+    // For the report's Figs. 3–4 analogues: the base model's own response (Δθ [deg] at each
+    // load step from its rest location; empty if it was not solved) and the sweep moments
+    // [N·m] of the load steps (empty: taken from StudyDescription::base.load.momentAt(k)).
+    Curve base_response;
+    std::vector<double> moments_Nm;
 };
 
 }  // namespace ankle

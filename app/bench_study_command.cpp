@@ -1,0 +1,88 @@
+// `ankle bench-study`: how fast the study runs, and where its time goes. Runs the
+// candidates as `ankle study` does but writes nothing.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/study/allocator_tuning.h"
+#include "app/study/parallel_evaluation.h"
+#include "xml/study_reader.h"
+
+namespace ankle {
+namespace {
+
+struct BenchArgs {
+    std::string study;
+    int models = 0;
+    int threads = 0;
+    bool default_malloc = false;
+};
+
+int runBench(const BenchArgs& a) {
+    StudyDescription study = a.study.empty() ? readDefaultStudy() : readStudyFile(a.study);
+    if (a.models > 0) overrideCandidateCount(study, a.models);
+    const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+    if (!a.default_malloc) keepHeapBetweenSolves();
+    const std::vector<CandidateId> plan = planCandidates(study, Shard{});
+
+    long long solves = 0;
+    int accepted = 0;
+    SolverStats paths;  // points solved by each path, over every variant
+    int halved_sweeps = 0;
+    ParallelCallbacks callbacks;
+    callbacks.deliver = [&](size_t, CandidateRecord&& r) {
+        accepted += r.accepted;
+        solves += r.solves;
+        std::vector<SolverStats> all = r.approach_stats;
+        all.push_back(r.reference_stats);
+        for (const SolverStats& s : all) {
+            paths.newton += s.newton;
+            paths.assembler += s.assembler;
+            paths.ipopt += s.ipopt;
+            halved_sweeps += s.max_subdivisions > 0;
+        }
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const EvaluatorTimings t = evaluateInOrder(study, plan, threads, callbacks);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const int n = static_cast<int>(plan.size());
+    std::printf("study: %s (%s)\n", study.name.c_str(), study.source_file.c_str());
+    std::printf("%d candidates, %d accepted, %d threads, malloc %s\n", n, accepted, threads,
+                a.default_malloc ? "defaults" : "tuned (keepHeapBetweenSolves)");
+    std::printf("wall time            %8.2f s\n", wall_s);
+    std::printf("candidates/s         %8.1f\n", n / wall_s);
+    std::printf("equilibrium solves/s %8.0f   (%lld solves, %d sweeps)\n", solves / wall_s, solves,
+                t.variants_solved);
+    std::printf("thread time [s]: generate %.3f, system reset/build %.3f (%d built), reference sweeps %.2f, "
+                "approach sweeps %.2f\n",
+                t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
+    std::printf("points solved by: newton %d, assembler %d, ipopt %d; sweeps with halved steps %d\n", paths.newton,
+                paths.assembler, paths.ipopt, halved_sweeps);
+    const double typical_ms = t.candidates > t.slow_candidates
+                                  ? 1e3 * (t.total_s - t.slow_s) / (t.candidates - t.slow_candidates)
+                                  : 0;
+    std::printf("slow candidates (> %.0f ms): %d of %d (%.1f %%) took %.1f %% of the thread time; "
+                "the others %.2f ms each\n",
+                1e3 * EvaluatorTimings::kSlowCandidate_s, t.slow_candidates, t.candidates,
+                100.0 * t.slow_candidates / std::max(1, t.candidates), 100.0 * t.slow_s / std::max(1e-12, t.total_s),
+                typical_ms);
+    return 0;
+}
+
+}  // namespace
+
+void addBenchStudyCommand(CLI::App& app, CommandResult& result) {
+    auto* cmd = app.add_subcommand("bench-study", "Time the study's candidates (no files written)");
+    auto a = std::make_shared<BenchArgs>();
+    cmd->add_option("STUDY", a->study, "Study description (XML); the embedded Table 1 study if omitted");
+    cmd->add_option("--models", a->models, "Candidates per run (overrides the description)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+    cmd->add_flag("--default-malloc", a->default_malloc, "Leave glibc's malloc settings alone (for comparison)");
+    cmd->callback([a, &result] { result.exit_code = runBench(*a); });
+}
+
+}  // namespace ankle

@@ -1,0 +1,16 @@
+// The base model's own angular response, drawn beside the candidates' in the report
+// (Figs. 3–4 analogues) and kept in summary.json.
+#pragma once
+
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+// Δθ [deg] of the base model as described (its own slack lengths) at each load step;
+// empty if it does not solve.
+Curve baseModelResponse(const StudyDescription& study);
+
+// The sweep moments [N·m] of the base model's load steps.
+std::vector<double> loadMoments_Nm(const StudyDescription& study);
+
+}  // namespace ankle

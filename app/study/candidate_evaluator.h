@@ -1,0 +1,51 @@
+// Steps 1–6 of the study for one candidate: generate it, solve the reference and every
+// approach, and fill its record. One evaluator per worker thread: it keeps one Simbody
+// system and re-parameterises it for each candidate and variant (building one costs far
+// more than a sweep).
+#pragma once
+
+#include <memory>
+
+#include "app/study/study_types.h"
+#include "model/ankle_system.h"
+
+namespace ankle {
+
+// Where an evaluator's time went [s], for the benchmark.
+struct EvaluatorTimings {
+    double generate_s = 0;    // perturbing and validating
+    double setup_s = 0;       // resetting (or building) the Simbody system
+    double reference_s = 0;   // the reference sweeps
+    double approaches_s = 0;  // the approaches' sweeps
+    int systems_built = 0;
+    int variants_solved = 0;  // sweeps run, failed ones included
+    int candidates = 0;
+    // Candidates slower than kSlowCandidate_s: those whose solves fell back on the
+    // Assembler or Ipopt, or halved load steps; they dominate a study's time.
+    int slow_candidates = 0;
+    double slow_s = 0;
+    double total_s = 0;
+    static constexpr double kSlowCandidate_s = 0.02;
+
+    EvaluatorTimings& operator+=(const EvaluatorTimings& o);
+};
+
+class CandidateEvaluator {
+public:
+    explicit CandidateEvaluator(const StudyDescription& study) : study_(study) {}
+
+    // Candidate `index` of run `run`; depends on nothing else (not on earlier calls).
+    CandidateRecord evaluate(int run, int index);
+
+    const EvaluatorTimings& timings() const { return timings_; }
+
+private:
+    CandidateRecord evaluateUntimed(int run, int index);
+    AnkleSystem& systemFor(const ModelDescription& model);
+
+    const StudyDescription& study_;
+    std::unique_ptr<AnkleSystem> system_;
+    EvaluatorTimings timings_;
+};
+
+}  // namespace ankle

@@ -1,0 +1,46 @@
+// candidates.jsonl on disk: reading back what an earlier (possibly interrupted) run wrote,
+// and appending records one line at a time, flushed as each is written, so that a crash
+// loses at most the line being written.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+struct StoredRecord {
+    std::string line;  // as written, without the newline
+    CandidateRecord record;
+};
+
+struct CandidateFileContents {
+    std::vector<StoredRecord> records;  // in file order
+    long long complete_bytes = 0;       // the length up to the end of the last complete line
+    bool truncated_tail = false;        // an unterminated last line was found (and ignored)
+};
+
+// Reads the records of `path`; a missing file reads as empty. An unterminated last line
+// (a write cut short by a crash) is ignored; any other line that is not a record of
+// `study` throws std::runtime_error("PATH:LINE: ...").
+CandidateFileContents readCandidateFile(const std::string& path, const StudyDescription& study);
+
+class CandidateAppender {
+public:
+    // Opens `path` for appending after truncating it to `keep_bytes` (0: start afresh).
+    CandidateAppender(const std::string& path, long long keep_bytes);
+    ~CandidateAppender();
+    CandidateAppender(const CandidateAppender&) = delete;
+    CandidateAppender& operator=(const CandidateAppender&) = delete;
+
+    void append(const std::string& line);  // writes line + '\n' and flushes
+    void close();                           // fsyncs and closes; throws on failure
+
+private:
+    std::string path_;
+    std::FILE* file_ = nullptr;
+};
+
+}  // namespace ankle

@@ -1,0 +1,89 @@
+#include "app/study/candidate_generator.h"
+
+#include "app/study/candidate_random.h"
+#include "model/input_error.h"
+#include "model/validate.h"
+
+namespace ankle {
+namespace {
+
+// Applies a draw only where that kind of parameter is perturbed; the draw is taken anyway.
+struct Perturber {
+    CandidateRandom& rng;
+    const StudyRun& run;
+    const StudyDescription& study;
+
+    void coordinates(Eigen::Vector3d& point_mm) {
+        for (int k = 0; k < 3; ++k) {
+            const double d = run.geo_mod_mm * rng.uniformSymmetric();
+            if (study.perturb_geometry) point_mm[k] += d;
+        }
+    }
+    void material(double& value) {
+        const double f = 1.0 + run.mat_mod_pct / 100.0 * rng.uniformSymmetric();
+        if (study.perturb_materials) value *= f;
+    }
+    void radius(double& radius_mm) {
+        const double d = run.geo_mod_mm * rng.uniformSymmetric();
+        if (study.perturb_radii) radius_mm += d;
+    }
+    void sphere(Sphere& s) {
+        coordinates(s.centre_mm);
+        radius(s.radius_mm);
+        material(s.E_MPa);
+    }
+};
+
+}  // namespace
+
+double slackFactorEq2(double m, double rand01) { return (100.0 + m / 2.0 - rand01 * m) / 100.0; }
+
+GeneratedCandidate generateCandidate(const StudyDescription& study, int run_index, int index) {
+    const StudyRun& run = study.runs.at(run_index);
+    CandidateRandom rng(run.seed, run_index, index, RandomStream::Model);
+    GeneratedCandidate c;
+    c.model = study.base;
+    Perturber p{rng, run, study};
+    for (Ligament& l : c.model.ligaments) {
+        p.coordinates(l.origin.point_mm);
+        p.coordinates(l.insertion.point_mm);
+        p.material(l.A_N);
+        p.material(l.B);
+    }
+    for (ContactPair& pair : c.model.contacts) {
+        p.sphere(pair.first);
+        p.sphere(pair.second);
+    }
+    for (Ligament& l : c.model.ligaments) {
+        const double rest_mm = referenceLength(c.model, l);
+        const double slack_mm = rest_mm * slackFactorEq2(run.m, rng.uniform01());
+        l.slack_kind = SlackKind::Length;
+        l.slack_value = slack_mm;
+        c.rest_length_mm.push_back(rest_mm);
+        c.slack_mm.push_back(slack_mm);
+    }
+    try {
+        validateModel(c.model);
+    } catch (const InputError& e) {
+        c.invalid_reason = e.message();
+    }
+    return c;
+}
+
+std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
+                                                      const std::vector<double>& l0_mm) {
+    const StudyRun& run = study.runs.at(run_index);
+    std::vector<std::vector<double>> out;
+    std::vector<double> s = l0_mm;
+    out.push_back(s);  // strain-free
+    for (size_t i = 0; i < s.size(); ++i) s[i] = 0.98 * l0_mm[i];
+    out.push_back(s);  // 2 % shortening
+    CandidateRandom rng(run.seed, run_index, index, RandomStream::Approaches);
+    for (int k = 0; k < study.random_approaches; ++k) {
+        for (size_t i = 0; i < s.size(); ++i) s[i] = l0_mm[i] * slackFactorEq2(run.m, rng.uniform01());
+        out.push_back(s);
+    }
+    return out;
+}
+
+}  // namespace ankle

@@ -1,0 +1,39 @@
+// Step 1–2 of generating a candidate (issue 3): perturb the base model and prestrain it
+// by Eq. (2). Pure functions of (study, run, candidate): nothing here is solved.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+// Eq. (2) as a factor of the rest length: (100 + m/2 − rand·m)/100 for rand in [0, 1),
+// so the factor lies in (1 − m/200, 1 + m/200].
+double slackFactorEq2(double m, double rand01);
+
+struct GeneratedCandidate {
+    // The perturbed base model with the slack lengths of Eq. (2) (SlackKind::Length).
+    ModelDescription model;
+    std::vector<double> rest_length_mm;  // l_rest at the reference pose of the perturbed geometry
+    std::vector<double> slack_mm;        // per ligament
+    // Non-empty when validateModel() refuses the perturbed model (the candidate is rejected).
+    std::string invalid_reason;
+};
+
+// Every parameter consumes its random number in a fixed order whether or not its kind is
+// perturbed, so switching one kind on or off leaves the others' values alone. Per ligament
+// in file order: origin x, y, z, insertion x, y, z, A, B; then per contact: for each
+// sphere (the concave one first), centre x, y, z, radius, E; then one Eq. (2) factor per
+// ligament.
+GeneratedCandidate generateCandidate(const StudyDescription& study, int run, int index);
+
+// The slack lengths of each approach in approachNames() order, from the ligament lengths
+// l0 at the candidate's own rest location: strain-free (l0), 2 % shortening (0.98 l0),
+// then each random approach (Eq. (2) on l0 with the run's m, from the candidate's own
+// Approaches stream: approach k, ligament i takes draw k·ligaments + i).
+std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run, int index,
+                                                      const std::vector<double>& l0_mm);
+
+}  // namespace ankle

@@ -1,0 +1,243 @@
+#include "app/study/candidate_record_json.h"
+
+#include "app/json_writer.h"
+
+namespace ankle {
+namespace {
+
+void writeNumbers(JsonWriter& w, const std::vector<double>& v) {
+    w.beginArray();
+    for (double x : v) w.value(x);
+    w.endArray();
+}
+
+void writePoint(JsonWriter& w, const Eigen::Vector3d& p) {
+    w.beginArray().value(p.x()).value(p.y()).value(p.z()).endArray();
+}
+
+void writeStats(JsonWriter& w, const SolverStats& s) {
+    w.beginObject()
+        .field("solves", s.solves)
+        .field("iterations", s.iterations)
+        .field("newton", s.newton)
+        .field("assembler", s.assembler)
+        .field("ipopt", s.ipopt)
+        .field("max_subdivisions", s.max_subdivisions)
+        .field("max_residual", s.max_residual)
+        .endObject();
+}
+
+void writeSphere(JsonWriter& w, const Sphere& s) {
+    w.beginObject();
+    w.key("centre_mm");
+    writePoint(w, s.centre_mm);
+    w.field("radius_mm", s.radius_mm).field("E_MPa", s.E_MPa).endObject();
+}
+
+void writeOptionalString(JsonWriter& w, const char* key, const std::string& s) {
+    w.key(key);
+    if (s.empty())
+        w.null();
+    else
+        w.value(s);
+}
+
+Eigen::Vector3d readPoint(const JsonValue& v) {
+    const std::vector<double> p = v.asNumbers();
+    if (p.size() != 3) throw JsonError("a point needs 3 coordinates");
+    return {p[0], p[1], p[2]};
+}
+
+SolverStats readStats(const JsonValue& v) {
+    SolverStats s;
+    s.solves = v.at("solves").asInt();
+    s.iterations = v.at("iterations").asInt();
+    s.newton = v.at("newton").asInt();
+    s.assembler = v.at("assembler").asInt();
+    s.ipopt = v.at("ipopt").asInt();
+    s.max_subdivisions = v.at("max_subdivisions").asInt();
+    s.max_residual = v.at("max_residual").asNumber();
+    return s;
+}
+
+void readSphere(const JsonValue& v, Sphere& s) {
+    s.centre_mm = readPoint(v.at("centre_mm"));
+    s.radius_mm = v.at("radius_mm").asNumber();
+    s.E_MPa = v.at("E_MPa").asNumber();
+}
+
+std::string optionalString(const JsonValue& v) { return v.isNull() ? std::string() : v.asString(); }
+
+void checkSize(size_t got, size_t expected, const char* what) {
+    if (got != expected)
+        throw JsonError(std::string(what) + ": " + std::to_string(got) + " entries where the study has " +
+                        std::to_string(expected));
+}
+
+}  // namespace
+
+std::string recordJsonLine(const StudyDescription& study, const CandidateRecord& r) {
+    JsonWriter w(false);
+    w.beginObject();
+    w.field("run", r.run).field("run_id", study.runs.at(r.run).id).field("index", r.index);
+    w.field("accepted", r.accepted);
+    writeOptionalString(w, "reject_reason", r.reject_reason);
+    writeOptionalString(w, "failed_variant", r.failed_variant);
+    writeOptionalString(w, "reject_detail", r.reject_detail);
+
+    // The perturbed parameters, with the reference slack lengths of Eq. (2).
+    w.key("ligaments").beginArray();
+    for (size_t i = 0; i < r.model.ligaments.size(); ++i) {
+        const Ligament& l = r.model.ligaments[i];
+        w.beginObject().field("name", l.name);
+        w.key("origin_mm");
+        writePoint(w, l.origin.point_mm);
+        w.key("insertion_mm");
+        writePoint(w, l.insertion.point_mm);
+        w.field("A_N", l.A_N).field("B", l.B).field("slack_mm", r.slack_mm.at(i)).endObject();
+    }
+    w.endArray();
+    w.key("contacts").beginArray();
+    for (const ContactPair& c : r.model.contacts) {
+        w.beginObject().field("name", c.name);
+        w.key("first");
+        writeSphere(w, c.first);
+        w.key("second");
+        writeSphere(w, c.second);
+        w.endObject();
+    }
+    w.endArray();
+
+    // The reference: its rest location, the prestrains there, its response.
+    const bool solved_reference = !r.reference.dtheta_deg.empty();
+    w.key("rest");
+    if (solved_reference) {
+        w.beginObject().field("theta_deg", r.rest_theta_deg).field("x_mm", r.rest_x_mm).field("y_mm", r.rest_y_mm);
+        if (study.base.joint.type == JointType::Free)
+            w.field("inversion_deg", r.rest_inversion_deg)
+                .field("internal_rotation_deg", r.rest_internal_rotation_deg)
+                .field("z_mm", r.rest_z_mm);
+        w.endObject();
+    } else {
+        w.null();
+    }
+    w.key("rest_length_mm");
+    writeNumbers(w, r.rest_length_mm);
+    w.key("prestrain");
+    writeNumbers(w, r.prestrain);
+    w.key("reference");
+    if (r.failed_variant == "geometry") {
+        w.null();
+    } else {
+        w.beginObject().field("solved", solved_reference);
+        w.key("dtheta_deg");
+        writeNumbers(w, r.reference.dtheta_deg);
+        w.key("stats");
+        writeStats(w, r.reference_stats);
+        w.endObject();
+    }
+
+    const std::vector<std::string> names = approachNames(study.random_approaches);
+    w.key("approaches").beginArray();
+    size_t solved = 0;
+    for (size_t k = 0; k < r.approaches.size(); ++k) {
+        const bool ok = !r.approaches[k].dtheta_deg.empty();
+        w.beginObject().field("name", names.at(k)).field("solved", ok);
+        w.key("slack_mm");
+        writeNumbers(w, r.approach_slack_mm.at(k));
+        w.key("dtheta_deg");
+        writeNumbers(w, r.approaches[k].dtheta_deg);
+        w.key("error_deg");
+        if (ok)
+            w.value(r.error_deg.at(solved++));
+        else
+            w.null();
+        w.key("stats");
+        writeStats(w, r.approach_stats.at(k));
+        w.endObject();
+    }
+    w.endArray();
+    w.field("solves", r.solves);
+    w.endObject();
+    return w.str();
+}
+
+CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v) {
+    CandidateRecord r;
+    r.run = v.at("run").asInt();
+    r.index = v.at("index").asInt();
+    if (r.run < 0 || r.run >= static_cast<int>(study.runs.size())) throw JsonError("run out of range");
+    const StudyRun& run = study.runs[r.run];
+    if (v.at("run_id").asString() != run.id) throw JsonError("run id '" + v.at("run_id").asString() + "' is not run " +
+                                                             std::to_string(r.run) + " of the study");
+    if (r.index < 0 || r.index >= run.candidates) throw JsonError("candidate index out of range");
+    r.accepted = v.at("accepted").asBool();
+    r.reject_reason = optionalString(v.at("reject_reason"));
+    r.failed_variant = optionalString(v.at("failed_variant"));
+    r.reject_detail = optionalString(v.at("reject_detail"));
+
+    r.model = study.base;
+    const std::vector<JsonValue>& ligaments = v.at("ligaments").asArray();
+    checkSize(ligaments.size(), r.model.ligaments.size(), "ligaments");
+    for (size_t i = 0; i < ligaments.size(); ++i) {
+        const JsonValue& lv = ligaments[i];
+        Ligament& l = r.model.ligaments[i];
+        if (lv.at("name").asString() != l.name) throw JsonError("ligament '" + lv.at("name").asString() + "' is not '" + l.name + "'");
+        l.origin.point_mm = readPoint(lv.at("origin_mm"));
+        l.insertion.point_mm = readPoint(lv.at("insertion_mm"));
+        l.A_N = lv.at("A_N").asNumber();
+        l.B = lv.at("B").asNumber();
+        l.slack_kind = SlackKind::Length;
+        l.slack_value = lv.at("slack_mm").asNumber();
+        r.slack_mm.push_back(l.slack_value);
+    }
+    const std::vector<JsonValue>& contacts = v.at("contacts").asArray();
+    checkSize(contacts.size(), r.model.contacts.size(), "contacts");
+    for (size_t i = 0; i < contacts.size(); ++i) {
+        ContactPair& c = r.model.contacts[i];
+        if (contacts[i].at("name").asString() != c.name) throw JsonError("contact '" + contacts[i].at("name").asString() + "' is not '" + c.name + "'");
+        readSphere(contacts[i].at("first"), c.first);
+        readSphere(contacts[i].at("second"), c.second);
+    }
+
+    if (const JsonValue& rest = v.at("rest"); !rest.isNull()) {
+        r.rest_theta_deg = rest.at("theta_deg").asNumber();
+        r.rest_x_mm = rest.at("x_mm").asNumber();
+        r.rest_y_mm = rest.at("y_mm").asNumber();
+        if (study.base.joint.type == JointType::Free) {
+            r.rest_inversion_deg = rest.at("inversion_deg").asNumber();
+            r.rest_internal_rotation_deg = rest.at("internal_rotation_deg").asNumber();
+            r.rest_z_mm = rest.at("z_mm").asNumber();
+        }
+    }
+    r.rest_length_mm = v.at("rest_length_mm").asNumbers();
+    r.prestrain = v.at("prestrain").asNumbers();
+    if (const JsonValue& ref = v.at("reference"); !ref.isNull()) {
+        r.reference.dtheta_deg = ref.at("dtheta_deg").asNumbers();
+        r.reference_stats = readStats(ref.at("stats"));
+    }
+    const std::vector<JsonValue>& approaches = v.at("approaches").asArray();
+    const std::vector<std::string> names = approachNames(study.random_approaches);
+    if (approaches.size() > names.size()) throw JsonError("more approaches than the study has");
+    for (size_t k = 0; k < approaches.size(); ++k) {
+        const JsonValue& a = approaches[k];
+        if (a.at("name").asString() != names[k]) throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
+        r.approach_slack_mm.push_back(a.at("slack_mm").asNumbers());
+        r.approaches.push_back(Curve{a.at("dtheta_deg").asNumbers()});
+        if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());
+        r.approach_stats.push_back(readStats(a.at("stats")));
+    }
+    r.solves = v.at("solves").asInt();
+    // What the summary relies on: an accepted record is complete.
+    if (r.accepted) {
+        checkSize(r.approaches.size(), names.size(), "approaches of an accepted record");
+        checkSize(r.error_deg.size(), names.size(), "errors of an accepted record");
+        checkSize(r.prestrain.size(), r.model.ligaments.size(), "prestrains of an accepted record");
+        if (!r.reject_reason.empty()) throw JsonError("an accepted record has a reject reason");
+    } else if (r.reject_reason.empty() || r.failed_variant.empty()) {
+        throw JsonError("a rejected record needs reject_reason and failed_variant");
+    }
+    return r;
+}
+
+}  // namespace ankle

@@ -1,0 +1,29 @@
+// Evaluating candidates on worker threads while their records come out in order.
+//
+// Workers take candidates from a shared counter, each with its own CandidateEvaluator
+// (and so its own Simbody system); the calling thread receives the records strictly in
+// the order of the list, whatever the threads' timing. So the output does not depend on
+// the number of threads, and a consumer can append records to a file as they complete.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "app/study/candidate_evaluator.h"
+#include "app/study/study_plan.h"
+
+namespace ankle {
+
+struct ParallelCallbacks {
+    // The record of todo[k], called on the calling thread for k = 0, 1, ... in order.
+    std::function<void(size_t k, CandidateRecord&& record)> deliver;
+    // Called on the calling thread at least every ~200 ms while waiting (progress).
+    std::function<void()> idle;
+};
+
+// Evaluates `todo` on `threads` workers (at least 1). An exception in a worker stops the
+// others and is rethrown here. Returns the workers' timings summed.
+EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vector<CandidateId>& todo, int threads,
+                                 const ParallelCallbacks& callbacks);
+
+}  // namespace ankle

@@ -1,0 +1,124 @@
+#include "app/study/study_manifest.h"
+
+#include <stdexcept>
+
+#include "app/json_writer.h"
+#include "app/study/json_reader.h"
+#include "xml/model_writer.h"
+#include "xml/study_reader.h"
+#include "xml/xml_values.h"
+
+namespace ankle {
+namespace {
+
+constexpr const char* kFormat = "ankle study manifest";
+constexpr int kVersion = 1;
+
+StudyDescription rebuild(const std::string& study_xml, const std::string& study_file, const std::string& base_xml,
+                         const std::string& base_name, int models) {
+    const ModelTextLoader stored = [&](const std::string&) { return ModelText{base_xml, base_name}; };
+    StudyDescription study = readStudyString(study_xml, study_file, stored);
+    if (models > 0) overrideCandidateCount(study, models);
+    return study;
+}
+
+StudyDescription studyFromTexts(const StudyDescription& s, int models) {
+    return rebuild(s.study_xml, s.source_file, s.base_model_xml, s.base.source_file, models);
+}
+
+bool sameRuns(const std::vector<StudyRun>& a, const std::vector<StudyRun>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].id != b[i].id || a[i].geo_mod_mm != b[i].geo_mod_mm || a[i].mat_mod_pct != b[i].mat_mod_pct ||
+            a[i].m != b[i].m || a[i].candidates != b[i].candidates || a[i].seed != b[i].seed)
+            return false;
+    return true;
+}
+
+// Everything that decides the candidates; the base model compared in its written form.
+bool sameDescription(const StudyDescription& a, const StudyDescription& b) {
+    return a.name == b.name && a.source_file == b.source_file && a.base_model_file == b.base_model_file &&
+           a.random_approaches == b.random_approaches && a.perturb_geometry == b.perturb_geometry &&
+           a.perturb_materials == b.perturb_materials && a.perturb_radii == b.perturb_radii &&
+           sameRuns(a.runs, b.runs) && writeModelString(a.base) == writeModelString(b.base) &&
+           a.base.source_file == b.base.source_file;
+}
+
+}  // namespace
+
+StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads) {
+    // Merge and resume rebuild the study from the texts: they must describe this one.
+    if (!sameDescription(studyFromTexts(study, models), study))
+        throw std::invalid_argument("the study description differs from the texts it was read from (" +
+                                    study.source_file + "); a changed description cannot be resumed or merged");
+    StudyManifest m;
+    m.study_file = study.source_file;
+    m.study_xml = study.study_xml;
+    m.base_model_name = study.base.source_file;
+    m.base_model_xml = study.base_model_xml;
+    m.models = models;
+    m.shard = shard;
+    m.threads = threads;
+    m.planned = static_cast<int>(planCandidates(study, shard).size());
+    for (const StudyRun& run : study.runs) m.seeds.push_back(run.seed);
+    return m;
+}
+
+std::string manifestJson(const StudyManifest& m) {
+    JsonWriter w;
+    w.beginObject();
+    w.field("format", kFormat).field("version", kVersion);
+    w.field("study_file", m.study_file);
+    w.field("base_model", m.base_model_name);
+    w.key("seeds").beginArray();  // for people reading the file; the study text is what counts
+    for (std::uint64_t seed : m.seeds) w.value(static_cast<long long>(seed));
+    w.endArray();
+    w.field("models", m.models);
+    w.field("shard", m.shard.str());
+    w.field("threads", m.threads);
+    w.field("planned", m.planned);
+    w.field("finished", m.finished);
+    w.field("study_xml", m.study_xml);
+    w.field("base_model_xml", m.base_model_xml);
+    w.endObject();
+    return w.str() + "\n";
+}
+
+StudyManifest readManifest(const std::string& path) {
+    std::string text;
+    try {
+        text = xml::readInputFile(path);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(e.what());
+    }
+    try {
+        const JsonValue v = parseJson(text);
+        if (v.at("format").asString() != kFormat || v.at("version").asInt() != kVersion)
+            throw JsonError("not a study manifest of this version");
+        StudyManifest m;
+        m.study_file = v.at("study_file").asString();
+        m.base_model_name = v.at("base_model").asString();
+        m.models = v.at("models").asInt();
+        m.shard = parseShard(v.at("shard").asString());
+        m.threads = v.at("threads").asInt();
+        for (const JsonValue& seed : v.at("seeds").asArray()) m.seeds.push_back(static_cast<std::uint64_t>(seed.asInt64()));
+        m.planned = v.at("planned").asInt();
+        m.finished = v.at("finished").asBool();
+        m.study_xml = v.at("study_xml").asString();
+        m.base_model_xml = v.at("base_model_xml").asString();
+        return m;
+    } catch (const std::exception& e) {
+        throw std::runtime_error(path + ": not a readable study manifest: " + e.what());
+    }
+}
+
+StudyDescription studyFromManifest(const StudyManifest& m) {
+    return rebuild(m.study_xml, m.study_file, m.base_model_xml, m.base_model_name, m.models);
+}
+
+bool sameStudy(const StudyManifest& a, const StudyManifest& b) {
+    return a.study_file == b.study_file && a.study_xml == b.study_xml && a.base_model_name == b.base_model_name &&
+           a.base_model_xml == b.base_model_xml && a.models == b.models;
+}
+
+}  // namespace ankle

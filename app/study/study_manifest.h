@@ -1,0 +1,45 @@
+// study.json: what a study directory holds and how it was run. It carries the full text
+// of the study and of its base model, so that --resume and `ankle merge` rebuild exactly
+// the same description anywhere (a cluster's nodes need not share the input files) and
+// refuse records of another study. Unlike candidates.jsonl it records the run's
+// circumstances (threads, shard), so it is not part of the byte-identical outputs.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/study/study_plan.h"
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+struct StudyManifest {
+    std::string study_file;       // the study's name in messages (its path, or the embedded name)
+    std::string study_xml;
+    std::string base_model_name;  // the base model's path as resolved, or its embedded name
+    std::string base_model_xml;
+    int models = 0;               // the --models override; 0 when the description's counts hold
+    Shard shard;
+    int threads = 0;
+    int planned = 0;              // candidates in this directory's share
+    std::vector<std::uint64_t> seeds;  // per run, for people reading the file
+    bool finished = false;        // every planned record is in candidates.jsonl
+};
+
+// `study` as read, with --models (`models` > 0) applied; throws std::invalid_argument if
+// it was changed otherwise after reading (its texts would rebuild another study on resume
+// or merge).
+StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads);
+std::string manifestJson(const StudyManifest& manifest);
+// Throws std::runtime_error naming `path` if it is missing or not a manifest.
+StudyManifest readManifest(const std::string& path);
+
+// The description the manifest was made from (--models applied).
+StudyDescription studyFromManifest(const StudyManifest& manifest);
+
+// Whether two manifests describe the same study with the same candidates (inputs and
+// --models); threads, shard and progress may differ.
+bool sameStudy(const StudyManifest& a, const StudyManifest& b);
+
+}  // namespace ankle

@@ -1,0 +1,54 @@
+#include "app/study/study_plan.h"
+
+#include <charconv>
+#include <stdexcept>
+
+namespace ankle {
+namespace {
+
+bool parseInt(const std::string& s, int& out) {
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+}  // namespace
+
+Shard parseShard(const std::string& text) {
+    const size_t slash = text.find('/');
+    Shard s;
+    if (slash == std::string::npos || !parseInt(text.substr(0, slash), s.index) ||
+        !parseInt(text.substr(slash + 1), s.count) || s.count < 1 || s.index >= s.count)
+        throw std::invalid_argument("--shard must be K/N with 0 <= K < N (got '" + text + "')");
+    return s;
+}
+
+void overrideCandidateCount(StudyDescription& study, int models) {
+    if (models < 1) throw std::invalid_argument("--models must be at least 1");
+    if (static_cast<long long>(models) * static_cast<long long>(study.runs.size()) > 0x7fffffffLL)
+        throw std::invalid_argument("--models: too many candidates in all");
+    for (StudyRun& r : study.runs) r.candidates = models;
+}
+
+int totalCandidates(const StudyDescription& study) {
+    int n = 0;
+    for (const StudyRun& r : study.runs) n += r.candidates;
+    return n;
+}
+
+int ordinalOf(const StudyDescription& study, int run, int index) {
+    int n = 0;
+    for (int r = 0; r < run; ++r) n += study.runs.at(r).candidates;
+    return n + index;
+}
+
+std::vector<CandidateId> planCandidates(const StudyDescription& study, const Shard& shard) {
+    std::vector<CandidateId> out;
+    int ordinal = 0;
+    for (int r = 0; r < static_cast<int>(study.runs.size()); ++r)
+        for (int j = 0; j < study.runs[r].candidates; ++j, ++ordinal)
+            if (shard.owns(ordinal)) out.push_back({r, j, ordinal});
+    return out;
+}
+
+}  // namespace ankle

@@ -1,0 +1,42 @@
+// Which candidates a study (or one shard of it) computes, and in what order.
+//
+// Candidates are numbered across the runs: the global ordinal of candidate j of run r is
+// the number of candidates in runs before r, plus j. Records are always written in
+// ordinal order; shard K/N takes the candidates whose ordinal % N == K, so merging the
+// shards' records by ordinal gives the unsharded file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+struct CandidateId {
+    int run = 0;
+    int index = 0;
+    int ordinal = 0;
+};
+
+struct Shard {
+    int index = 0;  // K
+    int count = 1;  // N
+    bool whole() const { return count == 1; }
+    bool owns(int ordinal) const { return ordinal % count == index; }
+    std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+// "K/N" with 0 ≤ K < N; throws std::invalid_argument otherwise.
+Shard parseShard(const std::string& text);
+
+// Sets every run's candidate count (the --models option).
+void overrideCandidateCount(StudyDescription& study, int models);
+
+int totalCandidates(const StudyDescription& study);
+int ordinalOf(const StudyDescription& study, int run, int index);
+
+// The shard's candidates in ordinal order.
+std::vector<CandidateId> planCandidates(const StudyDescription& study, const Shard& shard);
+
+}  // namespace ankle

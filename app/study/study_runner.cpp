@@ -1,0 +1,156 @@
+#include "app/study/study_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "app/output_files.h"
+#include "app/study/base_response.h"
+#include "app/study/candidate_file.h"
+#include "app/study/candidate_record_json.h"
+#include "app/study/parallel_evaluation.h"
+#include "app/study/study_manifest.h"
+#include "app/study/study_progress.h"
+#include "app/study/study_report.h"
+#include "app/study/study_summary.h"
+
+namespace ankle {
+namespace {
+
+std::string join(const std::string& dir, const char* file) { return dir + "/" + file; }
+
+// The records an earlier run left, checked against this run's study and share.
+struct Resumed {
+    std::map<int, StoredRecord> by_ordinal;
+    int prefix = 0;               // plan[0, prefix) are the file's first records, in order
+    long long prefix_bytes = 0;   // their bytes in the file, kept as they are
+    bool truncated_tail = false;
+};
+
+Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options, const StudyManifest& manifest,
+                   const std::vector<CandidateId>& plan) {
+    Resumed out;
+    const std::string manifest_path = join(options.out_dir, study_files::kManifest);
+    if (!std::filesystem::exists(manifest_path)) return out;  // nothing to resume: start afresh
+    const StudyManifest old = readManifest(manifest_path);
+    if (!sameStudy(old, manifest) || old.shard.str() != manifest.shard.str())
+        throw std::runtime_error(options.out_dir + " holds another study or share (" + old.study_file + ", --models " +
+                                 std::to_string(old.models) + ", --shard " + old.shard.str() +
+                                 "); not resuming into it");
+    const std::string path = join(options.out_dir, study_files::kCandidates);
+    CandidateFileContents contents = readCandidateFile(path, study);
+    out.truncated_tail = contents.truncated_tail;
+    bool in_order = true;
+    long long bytes = 0;
+    for (StoredRecord& s : contents.records) {
+        const int ordinal = ordinalOf(study, s.record.run, s.record.index);
+        if (!options.shard.owns(ordinal))
+            throw std::runtime_error(path + ": holds candidate " + std::to_string(s.record.index) + " of run '" +
+                                     study.runs[s.record.run].id + "', which is not in shard " +
+                                     options.shard.str());
+        bytes += static_cast<long long>(s.line.size()) + 1;
+        if (in_order && out.prefix < static_cast<int>(plan.size()) && plan[out.prefix].ordinal == ordinal &&
+            !out.by_ordinal.count(ordinal)) {
+            ++out.prefix;
+            out.prefix_bytes = bytes;
+        } else {
+            in_order = false;
+        }
+        out.by_ordinal.emplace(ordinal, std::move(s));  // a duplicate keeps its first copy
+    }
+    return out;
+}
+
+}  // namespace
+
+void removeFinalOutputs(const std::string& dir) {
+    for (const char* f : {study_files::kSummary, study_files::kReport}) {
+        std::error_code ec;
+        std::filesystem::remove(join(dir, f), ec);
+        if (ec) throw std::runtime_error(join(dir, f) + ": cannot remove the stale file: " + ec.message());
+    }
+}
+
+void writeStudyOutputs(const StudyDescription& study, const std::vector<CandidateRecord>& records,
+                       const std::string& dir, bool report) {
+    StudySummary summary = summarize(study, records);
+    summary.base_response = baseModelResponse(study);
+    summary.moments_Nm = loadMoments_Nm(study);
+    writeFileAtomically(join(dir, study_files::kSummary), summaryJson(study, summary));
+    if (report) writeStudyReport(study, records, summary, dir);
+}
+
+StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    if (options.models > 0) overrideCandidateCount(study, options.models);
+    const std::vector<CandidateId> plan = planCandidates(study, options.shard);
+    StudyManifest manifest = makeManifest(study, options.models, options.shard, options.threads);
+
+    makeDirectories(options.out_dir);
+    removeFinalOutputs(options.out_dir);
+    Resumed resumed;
+    if (options.resume) resumed = resumeFrom(study, options, manifest, plan);
+    if (resumed.truncated_tail && options.progress)
+        std::fprintf(stderr, "resume: ignoring the unfinished last line of %s\n", study_files::kCandidates);
+    writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
+
+    // plan[0, prefix) stay in the file as they are; from there on every candidate is
+    // either an earlier record (rewritten) or computed now, in plan order.
+    std::vector<CandidateId> todo;
+    std::vector<size_t> todo_position;  // each todo entry's position in the plan
+    for (size_t p = resumed.prefix; p < plan.size(); ++p)
+        if (!resumed.by_ordinal.count(plan[p].ordinal)) {
+            todo.push_back(plan[p]);
+            todo_position.push_back(p);
+        }
+
+    StudyRunResult result;
+    result.planned = static_cast<int>(plan.size());
+    result.reused = static_cast<int>(plan.size() - todo.size());
+    std::vector<CandidateRecord> records;
+    records.reserve(plan.size());
+    for (size_t p = 0; p < static_cast<size_t>(resumed.prefix); ++p) {
+        records.push_back(resumed.by_ordinal.at(plan[p].ordinal).record);
+        result.accepted += records.back().accepted;
+    }
+
+    CandidateAppender out(join(options.out_dir, study_files::kCandidates), resumed.prefix_bytes);
+    ProgressMeter progress(result.planned, result.reused, options.progress);
+    size_t written = resumed.prefix;  // plan positions written so far
+    auto writeEarlierUpTo = [&](size_t end) {
+        for (; written < end; ++written) {
+            StoredRecord& s = resumed.by_ordinal.at(plan[written].ordinal);
+            out.append(s.line);
+            result.accepted += s.record.accepted;
+            records.push_back(std::move(s.record));
+        }
+    };
+    ParallelCallbacks callbacks;
+    callbacks.deliver = [&](size_t k, CandidateRecord&& record) {
+        writeEarlierUpTo(todo_position[k]);
+        out.append(recordJsonLine(study, record));
+        ++written;
+        ++result.computed;
+        result.accepted += record.accepted;
+        records.push_back(std::move(record));
+        progress.update(static_cast<int>(written), result.accepted);
+    };
+    callbacks.idle = [&] { progress.update(static_cast<int>(written), result.accepted); };
+    result.timings = evaluateInOrder(study, todo, options.threads, callbacks);
+    writeEarlierUpTo(plan.size());
+    out.close();
+    progress.finish();
+
+    manifest.finished = true;
+    writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
+    if (options.shard.whole()) {
+        writeStudyOutputs(study, records, options.out_dir, options.report);
+        result.summarized = true;
+    }
+    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace ankle

@@ -1,0 +1,57 @@
+// Running a study into a directory: the records as they finish, then — only when every
+// candidate is done — the summary and the report. See xml/README.md ("Running a study")
+// for the files.
+#pragma once
+
+#include <string>
+
+#include "app/study/candidate_evaluator.h"
+#include "app/study/study_plan.h"
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+struct StudyRunOptions {
+    std::string out_dir = "results/study";
+    int models = 0;  // every run's candidate count when > 0 (--models)
+    Shard shard;
+    int threads = 1;
+    bool resume = false;    // reuse the records of an earlier run of the same study in out_dir
+    bool progress = true;   // on stderr
+    bool report = true;     // write report.md (tests of the records alone switch it off)
+};
+
+struct StudyRunResult {
+    int planned = 0;   // candidates of this run's share
+    int reused = 0;    // records taken over from an earlier run (--resume)
+    int computed = 0;
+    int accepted = 0;  // over the share, reused ones included
+    bool summarized = false;  // summary.json (and the report) written: an unsharded run
+    double wall_s = 0;
+    EvaluatorTimings timings;
+};
+
+// The file names in a study directory.
+namespace study_files {
+constexpr const char* kCandidates = "candidates.jsonl";
+constexpr const char* kManifest = "study.json";
+constexpr const char* kSummary = "summary.json";
+constexpr const char* kReport = "report.md";
+}  // namespace study_files
+
+// Runs `study` (as read; options.models is applied here) into options.out_dir:
+// removes a stale summary.json and report.md first, writes study.json, appends each record
+// to candidates.jsonl in ordinal order as it finishes, and at the end, for an unsharded
+// run, writes summary.json and report.md atomically. Throws std::runtime_error when
+// resuming a directory that holds another study or records it cannot read.
+StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options);
+
+// The final outputs of a complete set of records (in ordinal order): summary.json, then
+// report.md. Shared by runStudy and mergeShards.
+void writeStudyOutputs(const StudyDescription& study, const std::vector<CandidateRecord>& records,
+                       const std::string& dir, bool report);
+
+// Removes summary.json and report.md, so that an unfinished directory never shows them.
+void removeFinalOutputs(const std::string& dir);
+
+}  // namespace ankle

@@ -1,0 +1,134 @@
+#include "app/study/study_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+#include "app/json_writer.h"
+
+namespace ankle {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double mean(double sum, int n) { return n > 0 ? sum / n : kNaN; }
+
+}  // namespace
+
+StudySummary summarize(const StudyDescription& study, const std::vector<CandidateRecord>& records) {
+    // Sums in (run, index) order, so the last bits do not depend on the order given.
+    std::vector<const CandidateRecord*> sorted;
+    for (const CandidateRecord& r : records) sorted.push_back(&r);
+    std::sort(sorted.begin(), sorted.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
+        return a->run != b->run ? a->run < b->run : a->index < b->index;
+    });
+
+    const std::vector<std::string> approaches = approachNames(study.random_approaches);
+    const size_t n_lig = study.base.ligaments.size();
+    StudySummary out;
+    for (size_t r = 0; r < study.runs.size(); ++r) {
+        const StudyRun& run = study.runs[r];
+        RunSummary s;
+        s.id = run.id;
+        s.geo_mod_mm = run.geo_mod_mm;
+        s.mat_mod_pct = run.mat_mod_pct;
+        s.m = run.m;
+        std::vector<double> prestrain_sum(n_lig, 0), prestrain_max(n_lig, kNaN);
+        std::vector<int> slack(n_lig, 0);
+        std::vector<double> error_sum(approaches.size(), 0), error_max(approaches.size(), kNaN);
+        std::map<std::string, int> rejections;
+        for (const CandidateRecord* c : sorted) {
+            if (c->run != static_cast<int>(r)) continue;
+            ++s.candidates;
+            if (!c->accepted) {
+                ++rejections[c->reject_reason + " (" + c->failed_variant + ")"];
+                continue;
+            }
+            ++s.accepted;
+            for (size_t i = 0; i < n_lig; ++i) {
+                const double pct = 100.0 * std::max(0.0, c->prestrain.at(i));
+                slack[i] += c->prestrain[i] <= 0;
+                prestrain_sum[i] += pct;
+                prestrain_max[i] = std::isnan(prestrain_max[i]) ? pct : std::max(prestrain_max[i], pct);
+            }
+            for (size_t k = 0; k < approaches.size(); ++k) {
+                const double e = c->error_deg.at(k);
+                error_sum[k] += e;
+                error_max[k] = std::isnan(error_max[k]) ? e : std::max(error_max[k], e);
+            }
+        }
+        for (size_t i = 0; i < n_lig; ++i)
+            s.prestrain.push_back({study.base.ligaments[i].name, mean(prestrain_sum[i], s.accepted), prestrain_max[i],
+                                   s.accepted > 0 ? static_cast<double>(slack[i]) / s.accepted : kNaN});
+        for (size_t k = 0; k < approaches.size(); ++k)
+            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k]});
+        s.rejections.assign(rejections.begin(), rejections.end());
+        out.candidates += s.candidates;
+        out.accepted += s.accepted;
+        out.runs.push_back(std::move(s));
+    }
+    out.success_ratio = out.candidates > 0 ? static_cast<double>(out.accepted) / out.candidates : kNaN;
+    return out;
+}
+
+std::string summaryJson(const StudyDescription& study, const StudySummary& summary) {
+    JsonWriter w;
+    w.beginObject();
+    w.field("study", study.name);
+    w.field("study_file", study.source_file);
+    w.field("base_model", study.base_model_file);
+    w.field("random_approaches", study.random_approaches);
+    w.key("perturb").beginObject()
+        .field("geometry", study.perturb_geometry)
+        .field("materials", study.perturb_materials)
+        .field("radii", study.perturb_radii)
+        .endObject();
+    w.key("units").beginObject()
+        .field("geo_mod", "mm").field("mat_mod", "%").field("prestrain", "%").field("error", "deg")
+        .endObject();
+    w.key("runs").beginArray();
+    for (size_t r = 0; r < summary.runs.size(); ++r) {
+        const RunSummary& s = summary.runs[r];
+        w.beginObject();
+        w.field("id", s.id).field("geo_mod_mm", s.geo_mod_mm).field("mat_mod_pct", s.mat_mod_pct).field("m", s.m);
+        w.field("seed", static_cast<long long>(study.runs.at(r).seed));
+        w.field("candidates", s.candidates).field("accepted", s.accepted);
+        w.field("success_ratio", s.candidates > 0 ? static_cast<double>(s.accepted) / s.candidates : kNaN);
+        w.key("prestrain").beginObject();
+        for (const LigamentPrestrain& p : s.prestrain)
+            w.key(p.ligament).beginObject()
+                .field("mean_pct", p.mean_pct).field("max_pct", p.max_pct).field("slack_share", p.slack_share)
+                .endObject();
+        w.endObject();
+        w.key("error_deg").beginObject();
+        for (const ApproachError& e : s.error_deg)
+            w.key(e.approach).beginObject().field("avg", e.avg_deg).field("max", e.max_deg).endObject();
+        w.endObject();
+        w.key("rejections").beginObject();
+        for (const auto& [why, n] : s.rejections) w.field(why, n);
+        w.endObject();
+        w.endObject();
+    }
+    w.endArray();
+    w.field("candidates", summary.candidates);
+    w.field("accepted", summary.accepted);
+    w.field("success_ratio", summary.success_ratio);
+    w.key("seeds").beginArray();
+    for (const StudyRun& run : study.runs) w.value(static_cast<long long>(run.seed));
+    w.endArray();
+    // The base model's own curve (its own slack lengths), for plotting beside the candidates'.
+    w.key("base_model_response").beginObject();
+    w.key("moment_Nm").beginArray();
+    for (double m : summary.moments_Nm) w.value(m);
+    w.endArray();
+    w.key("dtheta_deg").beginArray();
+    for (double d : summary.base_response.dtheta_deg) w.value(d);
+    w.endArray();
+    w.endObject();
+    w.endObject();
+    return w.str() + "\n";
+}
+
+}  // namespace ankle

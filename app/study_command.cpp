@@ -1,0 +1,98 @@
+// `ankle study` and `ankle merge`: the prestrain study of issue 3 (the paper's method),
+// its shards and their merge.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/study/allocator_tuning.h"
+#include "app/study/study_manifest.h"
+#include "app/study/study_merge.h"
+#include "app/study/study_runner.h"
+#include "xml/study_reader.h"
+
+namespace ankle {
+namespace {
+
+struct StudyArgs {
+    std::string study;  // empty: the embedded default, or with --resume the study in DIR
+    std::string out = "results/study";
+    int models = 0;
+    int threads = 0;    // 0: all cores
+    std::string shard;  // empty: the whole study, or with --resume the share in DIR
+    bool resume = false;
+    bool quiet = false;
+};
+
+int defaultThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+int runStudyCommand(const StudyArgs& a) {
+    StudyRunOptions options;
+    options.out_dir = a.out;
+    options.threads = a.threads > 0 ? a.threads : defaultThreads();
+    options.resume = a.resume;
+    options.progress = !a.quiet;
+    options.models = a.models;
+    if (!a.shard.empty()) options.shard = parseShard(a.shard);
+
+    // Resuming continues the study, --models and share the directory holds unless told otherwise.
+    const std::string manifest_path = a.out + "/" + study_files::kManifest;
+    const bool resuming = a.resume && std::filesystem::exists(manifest_path);
+    StudyManifest old;
+    if (resuming) {
+        old = readManifest(manifest_path);
+        if (a.models == 0) options.models = old.models;
+        if (a.shard.empty()) options.shard = old.shard;
+    }
+    const StudyDescription study = !a.study.empty() ? readStudyFile(a.study)
+                                   : resuming       ? studyFromManifest(old)
+                                                    : readDefaultStudy();
+
+    keepHeapBetweenSolves();
+    if (!a.quiet)
+            std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
+                     study.source_file.c_str(), study.runs.size(), options.shard.str().c_str(), options.threads,
+                     a.out.c_str());
+    const StudyRunResult r = runStudy(study, options);
+    std::printf("%d candidates (%d computed, %d from earlier records), %d accepted, in %.1f s\n", r.planned,
+                r.computed, r.reused, r.accepted, r.wall_s);
+    if (r.summarized)
+        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, study.json\n", a.out.c_str());
+    else
+        std::printf("wrote shard %s to %s; when every shard is done: ankle merge SHARD_DIR... --out OUT\n",
+                    options.shard.str().c_str(), a.out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void addStudyCommand(CLI::App& app, CommandResult& result) {
+    auto* cmd = app.add_subcommand("study", "Run a prestrain study: random prestrained models and the approaches");
+    auto a = std::make_shared<StudyArgs>();
+    cmd->add_option("STUDY", a->study, "Study description (XML); the embedded Table 1 study if omitted");
+    cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
+    cmd->add_option("--models", a->models, "Candidates per run (overrides the description)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+    cmd->add_option("--shard", a->shard, "Run only share K of N (candidates whose ordinal % N == K), as K/N");
+    cmd->add_flag("--resume", a->resume, "Continue the study in --out from its records");
+    cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+    cmd->callback([a, &result] { result.exit_code = runStudyCommand(*a); });
+}
+
+void addMergeCommand(CLI::App& app, CommandResult& result) {
+    auto* cmd = app.add_subcommand("merge", "Combine the shard directories of a study into its full outputs");
+    auto dirs = std::make_shared<std::vector<std::string>>();
+    auto out = std::make_shared<std::string>("results/study");
+    cmd->add_option("DIR", *dirs, "The shard directories (one per K of --shard K/N)")->required();
+    cmd->add_option("--out", *out, "Output directory")->capture_default_str();
+    cmd->callback([dirs, out, &result] {
+        const MergeResult r = mergeShards(*dirs, *out);
+        std::printf("merged %d shards: %d candidates, %d accepted -> %s\n", r.shards, r.candidates, r.accepted,
+                    out->c_str());
+        result.exit_code = 0;
+    });
+}
+
+}  // namespace ankle

@@ -1,0 +1,60 @@
+// Speed of the free-joint (6-DOF) statics on xml/ankle_3d.xml (Google Benchmark): the
+// whole 51-step curve (target ≤ 3 ms), one equilibrium from the previous load step's
+// solution, and the first step off the strain-free rest, which no Newton step takes
+// alone in 3D (the Assembler does).
+#include <benchmark/benchmark.h>
+
+#include "model/ankle_system.h"
+#include "model/load_sweep.h"
+#include "model/statics.h"
+#include "xml/model_reader.h"
+
+namespace {
+
+const ankle::ModelDescription& ankle3d() {
+    static const ankle::ModelDescription model = ankle::readModelFile(ANKLE_SOURCE_DIR "/xml/ankle_3d.xml");
+    return model;
+}
+
+void BM_WholeCurve3D(benchmark::State& state) {
+    const ankle::ModelDescription& model = ankle3d();
+    ankle::AnkleSystem system(model);
+    int solves = 0;
+    bool complete = true;
+    for (auto _ : state) {
+        const ankle::SweepResult sweep = ankle::solveSweep(system, model.load, model.solver);
+        solves = sweep.solves();
+        complete = complete && sweep.complete();
+        benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
+    }
+    if (!complete) state.SkipWithError("the curve did not solve");
+    state.counters["solves"] = solves;
+}
+BENCHMARK(BM_WholeCurve3D)->Unit(benchmark::kMicrosecond);
+
+void BM_EquilibriumFromPreviousStep3D(benchmark::State& state) {
+    const ankle::ModelDescription& model = ankle3d();
+    ankle::AnkleSystem system(model);
+    ankle::StaticsSolver solver(system, model.solver);
+    const ankle::Equilibrium previous = solver.solve(ankle::Pose{}, 4.8);
+    for (auto _ : state) {
+        const ankle::Equilibrium e = solver.solve(previous.pose, 5.0);
+        benchmark::DoNotOptimize(e.residual);
+    }
+}
+BENCHMARK(BM_EquilibriumFromPreviousStep3D)->Unit(benchmark::kMicrosecond);
+
+void BM_FirstStepOffTheRest3D(benchmark::State& state) {
+    const ankle::ModelDescription& model = ankle3d();
+    ankle::AnkleSystem system(model);
+    ankle::StaticsSolver solver(system, model.solver);
+    for (auto _ : state) {
+        const ankle::Equilibrium e = solver.solve(ankle::Pose{}, 0.2);
+        benchmark::DoNotOptimize(e.residual);
+    }
+}
+BENCHMARK(BM_FirstStepOffTheRest3D)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,3 @@
+{
+  "ankle_model": {"name": "json"}
+}

@@ -1,0 +1,2 @@
+<?xml version="1.0"?>
+<!-- invalid model: a declaration and a comment, no element -->

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<!-- invalid model: the file ends in the middle of an attribute value (a copy cut short) -->
+<ankle_model name="corpus" version="1">
+  <units length="mm" force="N" moment="N*m" modulus="MPa"/>
+  <bodies>
+    <body name="tibia_fibula" fixed="true"/>
+    <body name="talus_calcaneus"/>
+  </bodies>
+  <joint type="planar" parent="tibia_fibula" child="talus_calcaneus"/>
+  <ligaments>
+    <ligament name="ATT" A="10" B="40" slack_factor="1">
+      <origin body="tibia_fibula" x="6" y="6" z="-15"/>
+      <insertion body="talus_calcaneus" x="20" y="-4" z="-15"/>
+    </ligament>
+    <ligament name="CF" A="13" B="40">
+      <origin body="tibia_fibula" x="-4" y="-10" z="15"/>
+      <insertion body="talus_calcaneus" x="-14" y="-3

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<!-- invalid study: no <runs> element -->
+<ankle_study name="corpus" version="1">
+  <base_model file="../../xml/planar_ankle.xml"/>
+  <perturb geometry="true" materials="true" radii="false"/>
+  <approaches random="3"/>
+</ankle_study>

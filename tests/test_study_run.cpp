@@ -1,0 +1,344 @@
+// The study end to end on a small study (2 runs × 6 candidates): records identical for
+// any number of threads, for shards merged, and after resuming an interrupted run; the
+// summary has every field; records read back exactly.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/study/candidate_evaluator.h"
+#include "app/study/candidate_record_json.h"
+#include "app/study/json_reader.h"
+#include "app/study/study_merge.h"
+#include "app/study/study_runner.h"
+#include "xml/study_reader.h"
+
+namespace ankle {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kStudyXml = R"XML(<?xml version="1.0"?>
+<ankle_study name="small" version="1">
+  <base_model file="planar_ankle.xml"/>
+  <runs>
+    <run id="narrow" geo_mod="0.5" mat_mod="0.5" m="5" candidates="6" seed="11"/>
+    <run id="wide" geo_mod="1.5" mat_mod="0.5" m="7" candidates="6" seed="12"/>
+  </runs>
+</ankle_study>
+)XML";
+
+StudyDescription smallStudy() { return readStudyString(kStudyXml, std::string(ANKLE_SOURCE_DIR) + "/xml/small.xml"); }
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class StudyDirectory : public ::testing::Test {
+protected:
+    void SetUp() override {
+        root_ = fs::temp_directory_path() /
+                ("ankle_study_run_" + std::to_string(::getpid()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(root_);
+        fs::create_directories(root_);
+    }
+    void TearDown() override { fs::remove_all(root_); }
+
+    StudyRunResult run(const std::string& name, int threads, Shard shard = {}, bool resume = false, int models = 0) {
+        StudyRunOptions o;
+        o.out_dir = dir(name);
+        o.threads = threads;
+        o.shard = shard;
+        o.resume = resume;
+        o.models = models;
+        o.progress = false;
+        o.report = false;  // the report has its own tests; the records and summary are ours
+        return runStudy(smallStudy(), o);
+    }
+    std::string dir(const std::string& name) const { return (root_ / name).string(); }
+    std::string file(const std::string& name, const char* f) const { return slurp(root_ / name / f); }
+
+    // One unsharded single-thread run that the others are compared with.
+    const std::string& reference() {
+        if (reference_.empty()) {
+            run("reference", 1);
+            reference_ = file("reference", study_files::kCandidates);
+            reference_summary_ = file("reference", study_files::kSummary);
+        }
+        return reference_;
+    }
+
+    fs::path root_;
+    std::string reference_, reference_summary_;
+};
+
+TEST_F(StudyDirectory, OneRecordPerCandidateInOrder) {
+    const std::string text = reference();
+    std::istringstream lines(text);
+    std::string line;
+    int n = 0;
+    const StudyDescription study = smallStudy();
+    while (std::getline(lines, line)) {
+        const CandidateRecord r = recordFromJson(study, parseJson(line));
+        EXPECT_EQ(r.run, n / 6);
+        EXPECT_EQ(r.index, n % 6);
+        ++n;
+    }
+    EXPECT_EQ(n, 12);
+    EXPECT_EQ(text.back(), '\n');
+}
+
+TEST_F(StudyDirectory, SameBytesForOneAndTwoThreads) {
+    const std::string one = reference();
+    run("two", 2);
+    EXPECT_EQ(file("two", study_files::kCandidates), one);
+    EXPECT_EQ(file("two", study_files::kSummary), reference_summary_);
+}
+
+TEST_F(StudyDirectory, ShardsMergedGiveTheUnshardedOutputs) {
+    const std::string whole = reference();
+    for (int k = 0; k < 3; ++k) {
+        const StudyRunResult r = run("shard" + std::to_string(k), 2, Shard{k, 3});
+        EXPECT_EQ(r.planned, 4);
+        EXPECT_FALSE(r.summarized);
+        EXPECT_FALSE(fs::exists(root_ / ("shard" + std::to_string(k)) / study_files::kSummary));
+    }
+    // In any order on the command line.
+    const MergeResult m = mergeShards({dir("shard2"), dir("shard0"), dir("shard1")}, dir("merged"), false);
+    EXPECT_EQ(m.shards, 3);
+    EXPECT_EQ(m.candidates, 12);
+    EXPECT_EQ(file("merged", study_files::kCandidates), whole);
+    EXPECT_EQ(file("merged", study_files::kSummary), reference_summary_);
+}
+
+TEST_F(StudyDirectory, MergeRefusesAnIncompleteOrMixedSet) {
+    run("s0", 1, Shard{0, 2});
+    run("s1", 1, Shard{1, 2});
+    EXPECT_THROW(mergeShards({dir("s0")}, dir("m"), false), std::runtime_error);              // 1/2 missing
+    EXPECT_THROW(mergeShards({dir("s0"), dir("s0")}, dir("m"), false), std::runtime_error);   // twice
+    EXPECT_THROW(mergeShards({dir("s0"), dir("s1")}, dir("s0"), false), std::runtime_error);  // into a shard
+    run("other", 1, Shard{1, 2}, false, 2);  // another --models: another study
+    EXPECT_THROW(mergeShards({dir("s0"), dir("other")}, dir("m"), false), std::runtime_error);
+    // A shard that lost records is not complete.
+    const fs::path records = root_ / "s1" / study_files::kCandidates;
+    const std::string text = slurp(records);
+    std::ofstream(records, std::ios::binary) << text.substr(0, text.find('\n') + 1);
+    EXPECT_THROW(mergeShards({dir("s0"), dir("s1")}, dir("m"), false), std::runtime_error);
+    EXPECT_FALSE(fs::exists(root_ / "m" / study_files::kSummary));
+}
+
+TEST_F(StudyDirectory, ResumeAfterACrashMidLine) {
+    const std::string whole = reference();
+    run("crashed", 1);
+    // A crash during the 8th record's write: 7 complete lines and part of the 8th.
+    size_t cut = 0;
+    for (int i = 0; i < 7; ++i) cut = whole.find('\n', cut) + 1;
+    cut += 100;
+    fs::resize_file(root_ / "crashed" / study_files::kCandidates, cut);
+    fs::remove(root_ / "crashed" / study_files::kSummary);
+
+    const StudyRunResult r = run("crashed", 2, Shard{}, true);
+    EXPECT_EQ(r.reused, 7);
+    EXPECT_EQ(r.computed, 5);
+    EXPECT_EQ(file("crashed", study_files::kCandidates), whole);
+    EXPECT_EQ(file("crashed", study_files::kSummary), reference_summary_);
+
+    // Resuming a finished study computes nothing.
+    const StudyRunResult again = run("crashed", 1, Shard{}, true);
+    EXPECT_EQ(again.computed, 0);
+    EXPECT_EQ(file("crashed", study_files::kCandidates), whole);
+}
+
+TEST_F(StudyDirectory, ResumeOfAShardThenMerge) {
+    const std::string whole = reference();
+    run("a", 1, Shard{0, 2});
+    run("b", 1, Shard{1, 2});
+    const std::string b = file("b", study_files::kCandidates);
+    fs::resize_file(root_ / "b" / study_files::kCandidates, b.find('\n') + 10);
+    EXPECT_EQ(run("b", 2, Shard{1, 2}, true).reused, 1);
+    EXPECT_EQ(file("b", study_files::kCandidates), b);
+    mergeShards({dir("a"), dir("b")}, dir("m"), false);
+    EXPECT_EQ(file("m", study_files::kCandidates), whole);
+}
+
+TEST_F(StudyDirectory, ResumeRefusesAnotherStudy) {
+    run("x", 1, Shard{}, false, 2);
+    EXPECT_THROW(run("x", 1, Shard{}, true, 3), std::runtime_error);
+    EXPECT_THROW(run("x", 1, Shard{0, 2}, true, 2), std::runtime_error);
+}
+
+TEST_F(StudyDirectory, ADescriptionChangedAfterReadingIsRefused) {
+    StudyDescription changed = smallStudy();
+    changed.perturb_radii = true;  // the texts in study.json would not say so
+    StudyRunOptions o;
+    o.out_dir = dir("changed");
+    o.progress = false;
+    EXPECT_THROW(runStudy(changed, o), std::invalid_argument);
+}
+
+TEST_F(StudyDirectory, AnUnfinishedDirectoryShowsNoSummary) {
+    fs::create_directories(root_ / "stale");
+    std::ofstream(root_ / "stale" / study_files::kSummary) << "{}";
+    std::ofstream(root_ / "stale" / study_files::kReport) << "# old";
+    run("stale", 1, Shard{0, 2});  // a shard never writes them
+    EXPECT_FALSE(fs::exists(root_ / "stale" / study_files::kSummary));
+    EXPECT_FALSE(fs::exists(root_ / "stale" / study_files::kReport));
+    const JsonValue manifest = parseJson(file("stale", study_files::kManifest));
+    EXPECT_TRUE(manifest.at("finished").asBool());
+    EXPECT_EQ(manifest.at("shard").asString(), "0/2");
+}
+
+TEST_F(StudyDirectory, SummaryHasEveryField) {
+    reference();
+    const JsonValue s = parseJson(reference_summary_);
+    EXPECT_EQ(s.at("study_file").asString(), std::string(ANKLE_SOURCE_DIR) + "/xml/small.xml");
+    EXPECT_EQ(s.at("candidates").asInt(), 12);
+    const int accepted = s.at("accepted").asInt();
+    EXPECT_DOUBLE_EQ(s.at("success_ratio").asNumber(), accepted / 12.0);
+    EXPECT_EQ(s.at("seeds").asNumbers(), (std::vector<double>{11, 12}));
+    const std::vector<std::string> ligaments = {"ATT", "TC", "PTT", "ATF", "CF", "PTF"};
+    const std::vector<std::string> approaches = {"strain-free", "2% shortening", "random #0", "random #1",
+                                                 "random #2"};
+    const auto& runs = s.at("runs").asArray();
+    ASSERT_EQ(runs.size(), 2u);
+    int sum_accepted = 0;
+    for (size_t r = 0; r < runs.size(); ++r) {
+        const JsonValue& run = runs[r];
+        EXPECT_EQ(run.at("id").asString(), r == 0 ? "narrow" : "wide");
+        EXPECT_EQ(run.at("geo_mod_mm").asNumber(), r == 0 ? 0.5 : 1.5);
+        EXPECT_EQ(run.at("mat_mod_pct").asNumber(), 0.5);
+        EXPECT_EQ(run.at("m").asNumber(), r == 0 ? 5 : 7);
+        EXPECT_EQ(run.at("candidates").asInt(), 6);
+        const int acc = run.at("accepted").asInt();
+        sum_accepted += acc;
+        ASSERT_GT(acc, 0) << "the small study needs accepted candidates to check the statistics";
+        for (const std::string& l : ligaments) {
+            const JsonValue& p = run.at("prestrain").at(l);
+            const double mean = p.at("mean_pct").asNumber(), max = p.at("max_pct").asNumber();
+            const double slack = p.at("slack_share").asNumber();
+            EXPECT_GE(mean, 0);
+            EXPECT_LE(mean, max);
+            EXPECT_GE(slack, 0);
+            EXPECT_LE(slack, 1);
+        }
+        for (const std::string& a : approaches) {
+            const JsonValue& e = run.at("error_deg").at(a);
+            EXPECT_GE(e.at("avg").asNumber(), 0);
+            EXPECT_LE(e.at("avg").asNumber(), e.at("max").asNumber());
+        }
+        int rejected = 0;
+        for (const auto& [why, n] : run.at("rejections").members()) {
+            EXPECT_NE(why.find(" ("), std::string::npos) << why;  // "reason (variant)"
+            rejected += n.asInt();
+        }
+        EXPECT_EQ(rejected + acc, 6);
+    }
+    EXPECT_EQ(sum_accepted, accepted);
+}
+
+TEST_F(StudyDirectory, SummaryStatisticsFollowTheirDefinitions) {
+    reference();
+    const StudyDescription study = smallStudy();
+    std::vector<CandidateRecord> records;
+    std::istringstream lines(reference_);
+    for (std::string line; std::getline(lines, line);) records.push_back(recordFromJson(study, parseJson(line)));
+    const JsonValue s = parseJson(reference_summary_);
+    for (int r = 0; r < 2; ++r) {
+        double sum = 0, max = 0, err_sum = 0, err_max = 0;
+        int slack = 0, n = 0;
+        for (const CandidateRecord& c : records) {
+            if (c.run != r || !c.accepted) continue;
+            ++n;
+            const double p = c.prestrain[4];  // CF
+            sum += p > 0 ? 100 * p : 0;
+            max = std::max(max, 100 * p);
+            slack += p <= 0;
+            err_sum += c.error_deg[1];
+            err_max = std::max(err_max, c.error_deg[1]);
+        }
+        const JsonValue& run = s.at("runs").asArray()[r];
+        EXPECT_NEAR(run.at("prestrain").at("CF").at("mean_pct").asNumber(), sum / n, 1e-12);
+        EXPECT_NEAR(run.at("prestrain").at("CF").at("max_pct").asNumber(), max, 1e-12);
+        EXPECT_NEAR(run.at("prestrain").at("CF").at("slack_share").asNumber(), static_cast<double>(slack) / n, 1e-12);
+        EXPECT_NEAR(run.at("error_deg").at("2% shortening").at("avg").asNumber(), err_sum / n, 1e-12);
+        EXPECT_EQ(run.at("error_deg").at("2% shortening").at("max").asNumber(), err_max);
+    }
+}
+
+TEST(StudyRecords, ReadBackExactly) {
+    const StudyDescription study = smallStudy();
+    CandidateEvaluator evaluator(study);
+    for (int j = 0; j < 3; ++j) {
+        const CandidateRecord r = evaluator.evaluate(1, j);
+        const std::string line = recordJsonLine(study, r);
+        EXPECT_EQ(line.find('\n'), std::string::npos);
+        const CandidateRecord back = recordFromJson(study, parseJson(line));
+        EXPECT_EQ(recordJsonLine(study, back), line);
+        EXPECT_EQ(back.slack_mm, r.slack_mm);
+        EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
+        EXPECT_EQ(back.error_deg, r.error_deg);
+        EXPECT_EQ(back.model.contacts[1].first.centre_mm, r.model.contacts[1].first.centre_mm);
+        EXPECT_EQ(back.model.ligaments[2].B, r.model.ligaments[2].B);
+        if (r.accepted) {
+            EXPECT_EQ(r.approaches.size(), 5u);
+            EXPECT_EQ(r.error_deg.size(), 5u);
+            EXPECT_EQ(r.reference.dtheta_deg.size(), 51u);
+        }
+    }
+}
+
+TEST(StudyRecords, FreeJointRecordsReadBack) {
+    const std::string model = std::string(ANKLE_SOURCE_DIR) + "/xml/ankle_3d.xml";
+    if (!fs::exists(model)) GTEST_SKIP() << model << " is not there";
+    std::string xml = kStudyXml;
+    xml.replace(xml.find("planar_ankle.xml"), 16, "ankle_3d.xml");
+    const StudyDescription study = readStudyString(xml, std::string(ANKLE_SOURCE_DIR) + "/xml/small3d.xml");
+    ASSERT_EQ(study.base.joint.type, JointType::Free);
+    CandidateEvaluator evaluator(study);
+    const CandidateRecord r = evaluator.evaluate(0, 0);
+    const std::string line = recordJsonLine(study, r);
+    EXPECT_NE(line.find("\"internal_rotation_deg\""), std::string::npos);
+    const CandidateRecord back = recordFromJson(study, parseJson(line));
+    EXPECT_EQ(recordJsonLine(study, back), line);
+    EXPECT_EQ(back.rest_z_mm, r.rest_z_mm);
+    EXPECT_EQ(back.model.ligaments[0].origin.point_mm.z(), r.model.ligaments[0].origin.point_mm.z());
+}
+
+TEST(StudyRecords, ARejectedGeometryRecordsItsReason) {
+    StudyDescription study = smallStudy();
+    study.perturb_radii = true;  // ±1.5 mm on radii 22 and 21 swaps them now and then
+    CandidateEvaluator evaluator(study);
+    for (int j = 0; j < 6; ++j) {
+        const CandidateRecord r = evaluator.evaluate(1, j);
+        if (r.failed_variant != "geometry") continue;
+        EXPECT_FALSE(r.accepted);
+        EXPECT_EQ(r.reject_reason, "invalid_geometry");
+        EXPECT_NE(r.reject_detail.find("radius"), std::string::npos);
+        const std::string line = recordJsonLine(study, r);
+        EXPECT_EQ(recordJsonLine(study, recordFromJson(study, parseJson(line))), line);
+        return;
+    }
+    GTEST_SKIP() << "no invalid geometry among these candidates";
+}
+
+TEST(JsonReader, ParsesWhatTheWriterWrites) {
+    const JsonValue v = parseJson(R"({"a": [1, -2.5e-3, 1.7976931348623157e308], "s": "x\"\\\n\u00e9", "t": true, "n": null})");
+    EXPECT_EQ(v.at("a").asNumbers(), (std::vector<double>{1, -2.5e-3, 1.7976931348623157e308}));
+    EXPECT_EQ(v.at("s").asString(), "x\"\\\n\xC3\xA9");
+    EXPECT_TRUE(v.at("t").asBool());
+    EXPECT_TRUE(v.at("n").isNull());
+    EXPECT_THROW(parseJson(R"({"a": [1, 2)"), JsonError);
+    EXPECT_THROW(parseJson("{\"a\": nan}"), JsonError);
+    EXPECT_THROW(parseJson("{} x"), JsonError);
+    EXPECT_THROW(v.at("missing"), JsonError);
+    EXPECT_THROW(v.at("s").asNumber(), JsonError);
+}
+
+}  // namespace
+}  // namespace ankle

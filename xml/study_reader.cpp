@@ -1,0 +1,188 @@
+#include "xml/study_reader.h"
+
+#include <tinyxml2.h>
+
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "model/input_error.h"
+#include "xml/default_model.h"
+#include "xml/default_study.h"
+#include "xml/model_reader.h"
+#include "xml/xml_values.h"
+
+namespace ankle {
+namespace {
+
+using tinyxml2::XMLElement;
+
+constexpr int kFormatVersion = 1;
+constexpr std::uint64_t kMaxSeed = 1ULL << 53;
+constexpr int kMaxRandomApproaches = 100;  // a typo guard: each one is a full sweep per candidate
+
+// A relative base-model path is relative to the study file, so that a study and its
+// model can be moved together.
+std::string resolveAgainst(const std::string& study_name, const std::string& file) {
+    const std::filesystem::path p(file);
+    if (p.is_absolute()) return file;
+    const std::filesystem::path dir = std::filesystem::path(study_name).parent_path();
+    return dir.empty() ? file : (dir / p).lexically_normal().string();
+}
+
+ModelText loadFromDisk(const std::string& resolved_path) { return {xml::readInputFile(resolved_path), resolved_path}; }
+
+class StudyReader {
+public:
+    StudyReader(std::string file, const ModelTextLoader& load_base) : file_(std::move(file)), load_base_(load_base) {}
+
+    StudyDescription read(const XMLElement& root) const {
+        xml::checkAttributes(file_, root, {"name", "version"});
+        xml::checkChildren(file_, root, {"base_model", "perturb", "approaches", "runs"});
+        const int version = xml::optionalInt(file_, root, "version", kFormatVersion);
+        if (version != kFormatVersion)
+            xml::fail(file_, root,
+                      "unsupported format version " + std::to_string(version) + " (this program reads version " +
+                          std::to_string(kFormatVersion) + ")");
+        StudyDescription s;
+        s.name = xml::optionalString(file_, root, "name", "");
+        s.source_file = file_;
+        readBaseModel(xml::requiredChild(file_, root, "base_model"), s);
+        if (const XMLElement* p = xml::optionalChild(file_, root, "perturb")) readPerturb(*p, s);
+        if (const XMLElement* a = xml::optionalChild(file_, root, "approaches")) readApproaches(*a, s);
+        readRuns(xml::requiredChild(file_, root, "runs"), s);
+        return s;
+    }
+
+private:
+    void readBaseModel(const XMLElement& e, StudyDescription& s) const {
+        xml::checkAttributes(file_, e, {"file"});
+        xml::checkChildren(file_, e, {});
+        s.base_model_file = xml::requiredString(file_, e, "file");
+        const std::string resolved = resolveAgainst(file_, s.base_model_file);
+        ModelText text;
+        try {
+            text = load_base_(resolved);
+        } catch (const InputError& err) {
+            // The file itself is unusable: say so at the study's line that names it.
+            xml::fail(file_, e, "cannot read the base model '" + s.base_model_file + "' (" + resolved + "): " +
+                                    err.message());
+        }
+        // Errors inside the base model name its own file and line.
+        s.base = readModelString(text.xml, text.name);
+        s.base_model_xml = text.xml;
+        if (s.base.ligaments.empty())
+            xml::fail(file_, e, "the base model '" + s.base_model_file + "' has no ligaments: nothing to prestrain");
+    }
+
+    void readPerturb(const XMLElement& e, StudyDescription& s) const {
+        xml::checkAttributes(file_, e, {"geometry", "materials", "radii"});
+        xml::checkChildren(file_, e, {});
+        s.perturb_geometry = xml::optionalBool(file_, e, "geometry", s.perturb_geometry);
+        s.perturb_materials = xml::optionalBool(file_, e, "materials", s.perturb_materials);
+        s.perturb_radii = xml::optionalBool(file_, e, "radii", s.perturb_radii);
+    }
+
+    void readApproaches(const XMLElement& e, StudyDescription& s) const {
+        xml::checkAttributes(file_, e, {"random"});
+        xml::checkChildren(file_, e, {});
+        s.random_approaches = xml::optionalInt(file_, e, "random", s.random_approaches);
+        if (s.random_approaches < 0 || s.random_approaches > kMaxRandomApproaches)
+            xml::fail(file_, e, "the number of random approaches must lie in [0, " +
+                                    std::to_string(kMaxRandomApproaches) + "] (got " +
+                                    std::to_string(s.random_approaches) + ")");
+    }
+
+    void readRuns(const XMLElement& e, StudyDescription& s) const {
+        xml::checkAttributes(file_, e, {});
+        xml::checkChildren(file_, e, {"run"});
+        std::set<std::string> ids;
+        long long total = 0;
+        for (const XMLElement* r : xml::children(e, "run")) {
+            StudyRun run = readRun(*r);
+            if (!ids.insert(run.id).second) xml::fail(file_, *r, "duplicate run id '" + run.id + "'");
+            total += run.candidates;
+            // Candidates are numbered across the runs (for --shard) with an int.
+            if (total > INT_MAX) xml::fail(file_, *r, "the study has more than " + std::to_string(INT_MAX) + " candidates");
+            s.runs.push_back(run);
+        }
+        if (s.runs.empty()) xml::fail(file_, e, "a study needs at least one <run>");
+    }
+
+    StudyRun readRun(const XMLElement& e) const {
+        xml::checkAttributes(file_, e, {"id", "geo_mod", "mat_mod", "m", "candidates", "seed"});
+        xml::checkChildren(file_, e, {});
+        StudyRun r;
+        r.id = xml::requiredString(file_, e, "id");
+        r.line = e.GetLineNum();
+        const std::string who = "run '" + r.id + "': ";
+        r.geo_mod_mm = xml::requiredDouble(file_, e, "geo_mod");
+        if (r.geo_mod_mm < 0) xml::fail(file_, e, who + "geo_mod [mm] must be >= 0 (got " + num(r.geo_mod_mm) + ")");
+        r.mat_mod_pct = xml::requiredDouble(file_, e, "mat_mod");
+        // At 100 % a material parameter could reach zero, which no force law accepts.
+        if (r.mat_mod_pct < 0 || r.mat_mod_pct >= 100)
+            xml::fail(file_, e, who + "mat_mod [%] must lie in [0, 100) (got " + num(r.mat_mod_pct) + ")");
+        r.m = xml::requiredDouble(file_, e, "m");
+        // Eq. (2)'s factor 1 + m/200 − rand·m/100 must stay positive.
+        if (r.m < 0 || r.m >= 200) xml::fail(file_, e, who + "m must lie in [0, 200) (got " + num(r.m) + ")");
+        r.candidates = xml::requiredInt(file_, e, "candidates");
+        if (r.candidates < 1)
+            xml::fail(file_, e, who + "candidates must be at least 1 (got " + std::to_string(r.candidates) + ")");
+        r.seed = readSeed(e);
+        return r;
+    }
+
+    // A seed is a non-negative integer up to 2^53, more than xml::requiredInt takes but
+    // still exact wherever summary.json is read (a JSON number is often a double).
+    std::uint64_t readSeed(const XMLElement& e) const {
+        const std::string v = xml::requiredString(file_, e, "seed");
+        std::uint64_t seed = 0;
+        const bool digits = v.find_first_not_of("0123456789") == std::string::npos;
+        const auto r = std::from_chars(v.data(), v.data() + v.size(), seed);
+        if (!digits || r.ec == std::errc::invalid_argument || r.ptr != v.data() + v.size())
+            xml::fail(file_, e, "attribute 'seed' of <run> is not a non-negative integer: '" + v + "'");
+        if (r.ec == std::errc::result_out_of_range || seed > kMaxSeed)
+            xml::fail(file_, e, "attribute 'seed' of <run> is out of range (0 to 2^53): '" + v + "'");
+        return seed;
+    }
+
+    static std::string num(double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        return buf;
+    }
+
+    std::string file_;
+    const ModelTextLoader& load_base_;
+};
+
+}  // namespace
+
+StudyDescription readStudyString(const std::string& xml, const std::string& name, const ModelTextLoader& load_base) {
+    tinyxml2::XMLDocument doc;
+    const XMLElement& root = xml::parseDocument(doc, xml, name, "ankle_study");
+    StudyDescription s = StudyReader(name, load_base).read(root);
+    s.study_xml = xml;
+    return s;
+}
+
+StudyDescription readStudyString(const std::string& xml, const std::string& name) {
+    return readStudyString(xml, name, loadFromDisk);
+}
+
+StudyDescription readStudyFile(const std::string& path) { return readStudyString(xml::readInputFile(path), path); }
+
+StudyDescription readDefaultStudy() {
+    // The embedded study names planar_ankle.xml, which is embedded too.
+    const ModelTextLoader embedded = [](const std::string& resolved) -> ModelText {
+        if (resolved != "planar_ankle.xml")
+            throw InputError(resolved, 0, "the embedded study can only use the embedded planar_ankle.xml");
+        return {defaultModelXml(), defaultModelName()};
+    };
+    return readStudyString(defaultStudyXml(), defaultStudyName(), embedded);
+}
+
+}  // namespace ankle
