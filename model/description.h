@@ -84,7 +84,7 @@ struct Load {
 struct SolverSettings {
     double tolerance = 1e-8;            // |F| [N] + |M| [N·mm], summed over components
     int max_newton_iterations = 50;     // per attempt
-    int max_assembler_iterations = 3000;
+    int max_assembler_iterations = 3000;  // goal evaluations of the Assembler
     int max_ipopt_iterations = 500;
     int max_subdivisions = 8;           // halvings of a failed load step
     int line = 0;

@@ -12,10 +12,9 @@ constexpr double kLengthScale_mm = 10.0;
 }  // namespace
 
 EnergyGoal::EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm,
-                       const Pose& anchor)
+                       const Pose& anchor, int max_evaluations)
     : SimTK::AssemblyCondition("joint potential energy"), loads_(loads), moving_(moving),
-      sweep_moment_Nm_(sweep_moment_Nm), anchor_(anchor) {
-    if (loads_.forces().planar()) return;
+      sweep_moment_Nm_(sweep_moment_Nm), anchor_(anchor), max_evaluations_(max_evaluations) {
     // s: the energy at the start plus what the load can do over a radian and 10 mm, so
     // that y stays above about −π where V is bounded below.
     const Vector6 w = loads_.forces().externalWrench(sweep_moment_Nm_);
@@ -35,13 +34,8 @@ double EnergyGoal::anchoredGoal(const Pose& pose, GenVector* dgoal_du) const {
 }
 
 int EnergyGoal::calcGoal(const SimTK::State& state, SimTK::Real& goal) const {
-    const Pose pose = toPose(moving_.getBodyTransform(state));
-    if (loads_.forces().planar()) {
-        loads_.at(pose, sweep_moment_Nm_, at_, false);
-        goal = at_.energy_Nmm;
-    } else {
-        goal = anchoredGoal(pose, nullptr);
-    }
+    if (++evaluations_ > max_evaluations_) return 1;
+    goal = anchoredGoal(toPose(moving_.getBodyTransform(state)), nullptr);
     return std::isfinite(goal) ? 0 : 1;
 }
 
@@ -50,12 +44,7 @@ int EnergyGoal::calcGoalGradient(const SimTK::State& state, SimTK::Vector& gradi
     // dgoal/du; the Assembler's free q's (Euler angles for a free joint) need N⁻ᵀ:
     // q̇ = N u, so dgoal/dq = N⁻ᵀ dgoal/du (N is the identity for a planar joint).
     GenVector dgoal_du;
-    if (loads_.forces().planar()) {
-        loads_.at(pose, sweep_moment_Nm_, at_, false);
-        dgoal_du = -at_.Q;
-    } else {
-        anchoredGoal(pose, &dgoal_du);
-    }
+    anchoredGoal(pose, &dgoal_du);
     SimTK::Vector dEdU(state.getNU());
     dEdU = 0;
     const int u0 = moving_.getFirstUIndex(state);

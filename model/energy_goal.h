@@ -2,9 +2,9 @@
 // analytic gradient, so that Simbody's Assembler finds the equilibrium as the energy
 // minimum.
 //
-// Planar joint: the energy itself, whose gradient is minus the generalized forces.
-// Free joint: a constant 3D moment has no potential, so the goal is the energy V of the
-// load anchored at the start pose (model/anchored_load.h), passed through the positive,
+// A constant 3D moment has no potential, so the energy V is that of the load anchored at
+// the start pose (model/anchored_load.h; exact for a planar joint, up to a constant),
+// passed through the positive,
 // increasing map s·(y + √(1 + y²)), y = (V − V(P0))/s: it has V's minimisers and stays
 // positive, as the Assembler requires of a goal (it rejects a negative one and stops at
 // once on one below its tolerance squared).
@@ -19,8 +19,10 @@ namespace ankle {
 class EnergyGoal : public SimTK::AssemblyCondition {
 public:
     // `anchor`: the pose the Assembler starts from (used by a free joint only).
+    // After `max_evaluations` goal evaluations it reports that it cannot evaluate, which
+    // ends the Assembler's optimiser (the Assembler has no iteration limit of its own).
     EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm,
-               const Pose& anchor);
+               const Pose& anchor, int max_evaluations);
 
     int calcGoal(const SimTK::State& state, SimTK::Real& goal) const override;
     int calcGoalGradient(const SimTK::State& state, SimTK::Vector& gradient) const override;
@@ -35,7 +37,8 @@ private:
     Pose anchor_;
     double scale_Nmm_ = 1;   // s
     double start_Nmm_ = 0;   // V(P0)
-    mutable GeneralizedState at_;
+    int max_evaluations_;
+    mutable int evaluations_ = 0;
     mutable ForceEvaluation eval_;
 };
 

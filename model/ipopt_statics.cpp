@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <mutex>
 
 #include "model/anchored_load.h"
 
@@ -21,89 +22,9 @@ constexpr double kRotationBox_rad = 1.0;  // per component, so |φ| ≤ √3 < �
 constexpr double kTranslationBox_mm = 10.0;
 constexpr double kBoxStiffness = 1e3;      // × the load's energy scale, per (box width)³
 
-class EnergyNlp : public Ipopt::TNLP {
-public:
-    EnergyNlp(const GeneralizedLoads& loads, const Pose& start, double moment_Nm)
-        : loads_(loads), start_(start), moment_Nm_(moment_Nm), n_(loads.dofs()) {}
-
-    bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
-        n = n_;
-        m = 0;
-        nnz_jac_g = 0;
-        nnz_h_lag = n_ * (n_ + 1) / 2;  // dense lower triangle
-        style = C_STYLE;
-        return true;
-    }
-    bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
-        for (Index i = 0; i < n; ++i) {
-            x_l[i] = -2e19;  // Ipopt's "no bound"
-            x_u[i] = 2e19;
-        }
-        return true;
-    }
-    bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-        for (Index i = 0; i < n; ++i) x[i] = 0;
-        return true;
-    }
-    bool eval_f(Index, const Number* x, bool new_x, Number& f) override {
-        update(x, new_x);
-        f = at_.energy_Nmm;
-        return std::isfinite(f);
-    }
-    bool eval_grad_f(Index n, const Number* x, bool new_x, Number* g) override {
-        update(x, new_x);
-        for (Index i = 0; i < n; ++i) g[i] = -at_.Q[i];
-        return at_.Q.allFinite();
-    }
-    bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
-    bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
-    bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index,
-                Index* iRow, Index* jCol, Number* values) override {
-        Index k = 0;
-        if (values == nullptr) {
-            for (Index i = 0; i < n; ++i)
-                for (Index j = 0; j <= i; ++j, ++k) {
-                    iRow[k] = i;
-                    jCol[k] = j;
-                }
-            return true;
-        }
-        update(x, new_x);
-        for (Index i = 0; i < n; ++i)
-            for (Index j = 0; j <= i; ++j, ++k) values[k] = obj_factor * 0.5 * (at_.K(i, j) + at_.K(j, i));
-        return at_.K.allFinite();
-    }
-    void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
-                           const Number*, const Number*, Number, const Ipopt::IpoptData*,
-                           Ipopt::IpoptCalculatedQuantities*) override {
-        final_status = status;
-        GenVector dx = Eigen::Map<const Eigen::VectorXd>(x, n_);
-        final_pose = loads_.displaced(start_, dx);
-    }
-
-    Ipopt::SolverReturn final_status = Ipopt::INTERNAL_ERROR;
-    Pose final_pose;
-
-private:
-    // Every callback may arrive at a new x; the loads and stiffness are evaluated together.
-    void update(const Number* x, bool new_x) {
-        if (!new_x && evaluated_) return;
-        GenVector dx = Eigen::Map<const Eigen::VectorXd>(x, n_);
-        loads_.at(loads_.displaced(start_, dx), moment_Nm_, at_, true);
-        evaluated_ = true;
-    }
-
-    const GeneralizedLoads& loads_;
-    Pose start_;
-    double moment_Nm_;
-    int n_;
-    bool evaluated_ = false;
-    GeneralizedState at_;
-};
-
-// A free joint: the energy V = E_elastic + U of the load anchored at the start
-// (model/anchored_load.h) over x, the pose being start.displaced(H x). Then φ = (H x)_ω,
-// U = −w_ext·(H x) is linear in x, and dV/dx = −Hᵀ([J_l(φ)ᵀ m_el; f_el] + w_ext) with
+// The energy V = E_elastic + U of the load anchored at the start (model/anchored_load.h;
+// exact for a planar joint, up to a constant) over x, the pose being start.displaced(H x).
+// Then φ = (H x)_ω, U = −w_ext·(H x) is linear in x, and dV/dx = −Hᵀ([J_l(φ)ᵀ m_el; f_el] + w_ext) with
 // [m_el; f_el] the elastic wrench. The Hessian is the symmetrised stiffness carried by
 // the same map (the curvature of the exponential map is left out).
 class AnchoredEnergyNlp : public Ipopt::TNLP {
@@ -219,11 +140,11 @@ private:
 
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
+    IpoptOutcome out;
     // Setting up an application registers all of Ipopt's options, which costs far more
     // than a small solve: each thread keeps one.
     thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     thread_local bool initialised = false;
-    IpoptOutcome out;
     if (!initialised) {
         app = IpoptApplicationFactory();
         app->Options()->SetIntegerValue("print_level", 0);
@@ -237,16 +158,16 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
     }
     app->Options()->SetIntegerValue("max_iter", max_iterations);
     app->Options()->SetNumericValue("tol", tolerance);
+    Ipopt::SmartPtr<AnchoredEnergyNlp> nlp = new AnchoredEnergyNlp(loads, start, sweep_moment_Nm);
     Ipopt::ApplicationReturnStatus status;
-    if (loads.forces().planar()) {
-        Ipopt::SmartPtr<EnergyNlp> nlp = new EnergyNlp(loads, start, sweep_moment_Nm);
+    {
+        // Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state:
+        // two threads inside it at once abort the program. Ipopt is the rare path.
+        static std::mutex mumps;
+        const std::lock_guard<std::mutex> lock(mumps);
         status = app->OptimizeTNLP(nlp);
-        out.pose = nlp->final_pose;
-    } else {
-        Ipopt::SmartPtr<AnchoredEnergyNlp> nlp = new AnchoredEnergyNlp(loads, start, sweep_moment_Nm);
-        status = app->OptimizeTNLP(nlp);
-        out.pose = nlp->final_pose;
     }
+    out.pose = nlp->final_pose;
     out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
     out.status = "Ipopt status " + std::to_string(static_cast<int>(status));

@@ -3,7 +3,8 @@
 // of Ipopt inside Simbody's SimTKmath). Planar joint: the total energy, with exact
 // gradient and Hessian, unbounded. Free joint: the energy of the load anchored at
 // `start` (model/anchored_load.h) with its exact gradient, kept within ±1 rad and ±10 mm
-// of `start` per mobility by a penalty that is zero inside that box.
+// of `start` per mobility by a penalty that is zero inside that box; a start whose
+// gradient already meets the tolerance is returned without calling Ipopt.
 #pragma once
 
 #include "model/generalized_loads.h"

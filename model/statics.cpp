@@ -141,7 +141,9 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
         system_.setPose(start);
         SimTK::Assembler asmb(system_.system());
         asmb.setAccuracy(1e-12);
-        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M, system_.pose()), 1.0);
+        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M, system_.pose(),
+                                               settings_.max_assembler_iterations),
+                                1.0);
         asmb.assemble(system_.state());
         iterations = asmb.getNumGoalEvals();
         system_.system().realize(system_.state(), SimTK::Stage::Position);
@@ -158,9 +160,9 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
 }
 
 Equilibrium StaticsSolver::ipopt(const Pose& start, double M) {
-    // A free joint's energy is that of the load anchored at the start: when Newton steps
-    // do not finish from its minimum, it is re-anchored there and minimised again.
-    const int rounds = loads_.forces().planar() ? 1 : kIpoptRounds;
+    // The energy is that of the load anchored at the start: when Newton steps do not
+    // finish from its minimum, it is re-anchored there and minimised again.
+    const int rounds = kIpoptRounds;
     Pose anchor = start;
     Equilibrium e;
     int iterations = 0;
@@ -216,17 +218,22 @@ Equilibrium StaticsSolver::solve(const Pose& start, double M) {
     Equilibrium e = newton(start, M, settings_.max_newton_iterations);
     finish(e, M);
     int iterations = e.iterations;
+    // A path that pushed the segment out of every contact shows why none can hold it.
+    bool dislocated = e.reason == FailureReason::Dislocation;
     if (!e.solved) {
         e = assembler(start, M);
         finish(e, M);
         iterations += e.iterations;
+        dislocated = dislocated || e.reason == FailureReason::Dislocation;
     }
     if (!e.solved || !wellConditioned(e)) {
         Equilibrium i = ipopt(e.solved ? e.pose : start, M);
         finish(i, M);
         iterations += i.iterations;
+        dislocated = dislocated || i.reason == FailureReason::Dislocation;
         if (i.solved || !e.solved) e = i;
     }
+    if (!e.solved && dislocated && e.reason == FailureReason::NoConvergence) e.reason = FailureReason::Dislocation;
     e.iterations = iterations;
     return e;
 }

@@ -5,9 +5,9 @@
 // from a good start); Simbody's Assembler minimising the potential energy, finished by
 // Newton steps; Ipopt minimising the same energy, finished by Newton steps. Ipopt also
 // takes every point whose stiffness is near-singular (the strain-free rest, where each
-// cable sits exactly at slack and each contact just touches). For a free joint the
-// energy is that of the external load anchored at the path's start
-// (model/anchored_load.h): a constant 3D moment has no potential of its own. Every path
+// cable sits exactly at slack and each contact just touches). The energy is that of the
+// external load anchored at the path's start (model/anchored_load.h): a constant 3D
+// moment has no potential of its own, and about a fixed axis it is exact. Every path
 // ends on the same test, Σ|Q_i| < tolerance over all the joint's mobilities.
 #pragma once
 
@@ -60,7 +60,7 @@ public:
 
     // The stiffness's eigenvalues are near-singular when min ≤ this × max.
     static constexpr double kNearSingular = 1e-9;
-    // Free joint: Ipopt minimisations, each anchored where the last ended, before giving up.
+    // Ipopt minimisations, each anchored where the last ended, before giving up.
     static constexpr int kIpoptRounds = 3;
 
     const GeneralizedLoads& loads() const { return loads_; }

@@ -222,7 +222,7 @@ void expectGoalGradientMatchesDifferences(const char* file, const Pose& anchor, 
     const GeneralizedLoads loads(system.forces(), system.motionMap());
     system.setPose(pose);
     SimTK::Assembler asmb(system.system());
-    auto* goal = new EnergyGoal(loads, system.movingBody(), M, anchor);
+    auto* goal = new EnergyGoal(loads, system.movingBody(), M, anchor, 3000);
     asmb.adoptAssemblyGoal(goal, 1.0);
     asmb.initialize(system.state());
     SimTK::State s = asmb.getInternalState();
@@ -302,7 +302,7 @@ TEST_F(FreeJointPaths, AssemblerItselfNearlyReachesTheEquilibrium) {
     system_.setPose(Pose{});
     SimTK::Assembler asmb(system_.system());
     asmb.setAccuracy(1e-12);
-    asmb.adoptAssemblyGoal(new EnergyGoal(solver_.loads(), system_.movingBody(), M, Pose{}), 1.0);
+    asmb.adoptAssemblyGoal(new EnergyGoal(solver_.loads(), system_.movingBody(), M, Pose{}, 3000), 1.0);
     asmb.assemble(system_.state());
     EXPECT_GT(asmb.getNumGoalEvals(), 10);
     system_.system().realize(system_.state(), SimTK::Stage::Position);
