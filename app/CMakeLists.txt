@@ -26,13 +26,11 @@ target_sources(ankle_app PRIVATE
   study/study_runner.cpp
   study/study_merge.cpp
   study/allocator_tuning.cpp
-  study/mumps_lock.cpp
   study_command.cpp
   bench_study_command.cpp
 )
 target_include_directories(ankle_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ankle_app PUBLIC ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
-target_link_libraries(ankle_app PUBLIC ${CMAKE_DL_LIBS})  # study/mumps_lock.cpp: dlsym
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)

@@ -16,7 +16,10 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help
+        // A bad command line is bad input: one line, exit 2, like a bad file.
+        std::fprintf(stderr, "ankle: %s (see --help)\n", e.what());
+        return 2;
     } catch (const ankle::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;

@@ -17,7 +17,7 @@ std::vector<std::string> columnsFor(const AnkleSystem& system) {
                                   "residual_My_Nmm", "residual_Mz_Nmm", "residual_Fx_N", "residual_Fy_N", "residual_Fz_N"})
             c.push_back(extra);
     }
-    for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason"}) c.push_back(extra);
+    for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason", "last_path"}) c.push_back(extra);
     for (const CentralElement& e : system.forces().elements()) {
         if (e.kind == ElementKind::Ligament) {
             c.push_back(e.name + "_length_mm");
@@ -49,6 +49,7 @@ std::vector<Cell> rowFor(AnkleSystem& system, double moment_Nm, const Equilibriu
     r.push_back(Cell::of(e.min_eigenvalue));
     r.push_back(Cell::of(static_cast<double>(subdivisions)));
     r.push_back(Cell::of(ok ? std::string() : std::string(reasonName(e.reason))));
+    r.push_back(Cell::of(ok ? std::string() : std::string(pathName(e.path))));  // the last path that tried it
     system.setPose(e.pose);
     const std::vector<ElementReport> reports = system.reports();
     const auto& elements = system.forces().elements();

@@ -2,6 +2,7 @@
 // its shards and their merge.
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -73,9 +74,22 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
     cmd->add_option("STUDY", a->study, "Study description (XML); the embedded Table 1 study if omitted");
     cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
     cmd->add_option("--models", a->models, "Candidates per run (overrides the description)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
-    cmd->add_option("--shard", a->shard, "Run only share K of N (candidates whose ordinal % N == K), as K/N");
+        ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+    cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+    // Checked while parsing, so that a bad share is a usage error like any other.
+    const CLI::Validator shard_format(
+        [](std::string& text) {
+            try {
+                parseShard(text);
+                return std::string();
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+        },
+        "K/N");
+    cmd->add_option("--shard", a->shard, "Run only share K of N (candidates whose ordinal % N == K), as K/N")
+        ->check(shard_format);
     cmd->add_flag("--resume", a->resume, "Continue the study in --out from its records");
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     cmd->callback([a, &result] { result.exit_code = runStudyCommand(*a); });

@@ -160,6 +160,10 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
 }
 
 Equilibrium StaticsSolver::ipopt(const Pose& start, double M) {
+    return ipopt(start, M, settings_.max_ipopt_iterations);
+}
+
+Equilibrium StaticsSolver::ipopt(const Pose& start, double M, int max_iterations) {
     // The energy is that of the load anchored at the start: when Newton steps do not
     // finish from its minimum, it is re-anchored there and minimised again.
     const int rounds = kIpoptRounds;
@@ -167,7 +171,7 @@ Equilibrium StaticsSolver::ipopt(const Pose& start, double M) {
     Equilibrium e;
     int iterations = 0;
     for (int round = 0; round < rounds; ++round) {
-        const IpoptOutcome o = minimiseWithIpopt(loads_, anchor, M, settings_.max_ipopt_iterations, 1e-12);
+        const IpoptOutcome o = minimiseWithIpopt(loads_, anchor, M, max_iterations, 1e-12);
         e = newton(o.pose, M, settings_.max_newton_iterations);
         iterations += e.iterations + o.iterations;
         if (!e.solved && e.detail.empty()) e.detail = o.status;
@@ -227,7 +231,10 @@ Equilibrium StaticsSolver::solve(const Pose& start, double M) {
         dislocated = dislocated || e.reason == FailureReason::Dislocation;
     }
     if (!e.solved || !wellConditioned(e)) {
-        Equilibrium i = ipopt(e.solved ? e.pose : start, M);
+        // Confirming a solved but near-singular point needs few iterations; where Ipopt
+        // cannot improve on it, its full budget would only be spent to land on it again.
+        Equilibrium i = e.solved ? ipopt(e.pose, M, kConfirmIterations)
+                                 : ipopt(start, M, settings_.max_ipopt_iterations);
         finish(i, M);
         iterations += i.iterations;
         dislocated = dislocated || i.reason == FailureReason::Dislocation;

@@ -57,11 +57,14 @@ public:
     Equilibrium newton(const Pose& start, double sweep_moment_Nm, int max_iterations) const;
     Equilibrium assembler(const Pose& start, double sweep_moment_Nm);
     Equilibrium ipopt(const Pose& start, double sweep_moment_Nm);
+    Equilibrium ipopt(const Pose& start, double sweep_moment_Nm, int max_iterations);
 
     // The stiffness's eigenvalues are near-singular when min ≤ this × max.
     static constexpr double kNearSingular = 1e-9;
     // Ipopt minimisations, each anchored where the last ended, before giving up.
     static constexpr int kIpoptRounds = 3;
+    // Ipopt's iterations for confirming a point Newton solved with a near-singular stiffness.
+    static constexpr int kConfirmIterations = 30;
 
     const GeneralizedLoads& loads() const { return loads_; }
     const SolverSettings& settings() const { return settings_; }

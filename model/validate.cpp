@@ -119,6 +119,9 @@ void validateModel(const ModelDescription& model) {
     c.finite(ld.moment_max_Nm, ld.line, "load moment_max [N·m]");
     if (ld.moment_min_Nm > ld.moment_max_Nm) c.fail(ld.line, "load moment_min must not exceed moment_max");
     if (ld.steps < 2) c.fail(ld.line, "load steps must be at least 2 (got " + std::to_string(ld.steps) + ")");
+    if (ld.steps > kMaxLoadSteps)
+        c.fail(ld.line, "load steps must be at most " + std::to_string(kMaxLoadSteps) + " (got " +
+                            std::to_string(ld.steps) + ")");
     c.finitePoint(ld.sweep_axis, ld.line, "load axis");
     if (!(ld.sweep_axis.norm() > 0)) c.fail(ld.line, "load axis must not be zero");
     c.finitePoint(ld.constant_moment_Nm, ld.line, "load constant moment");

@@ -5,6 +5,9 @@
 
 namespace ankle {
 
+// More load steps than this is surely a typo, and would take hours and gigabytes.
+constexpr int kMaxLoadSteps = 100000;
+
 // Throws InputError naming the description's file and the offending element's line.
 void validateModel(const ModelDescription& model);
 

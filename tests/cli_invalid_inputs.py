@@ -94,25 +94,27 @@ def check_refusal(ankle, case, args, file_shown, line, fragment, expected_exit, 
 
 def corpus_cases(ankle, corpus, tmp):
     rows = read_table(os.path.join(corpus, "expected.tsv"))
-    listed = {r["file"] for r in rows}
+    # File "-": a command-line case that reads no file of the corpus.
+    listed = {r["file"] for r in rows if r["file"] != "-"}
     present = {f for f in os.listdir(corpus) if f not in NOT_CORPUS}
     for missing in sorted(present - listed):
         fail(missing, "is in the corpus but not in expected.tsv: add its expectation")
     for stale in sorted(listed - present):
         fail(stale, "is listed in expected.tsv but not in the corpus")
-    for r in rows:
-        if r["file"] not in present:
+    for number, r in enumerate(rows):
+        if r["file"] != "-" and r["file"] not in present:
             continue
         path = os.path.join(corpus, r["file"])
+        case = r["file"] if r["file"] != "-" else r["command"]
         # The output directory's parent does not exist either: nothing may be created.
-        out = os.path.join(tmp, "out_" + r["file"], "results")
+        out = os.path.join(tmp, f"out_{number}", "results")
         args = [a.format(file=path, out=out) for a in shlex.split(r["command"])]
         # "OTHER:LINE": the message names another file of the corpus (a study's base model).
         shown, line = path, r["line"]
         if ":" in line:
             other, line = line.rsplit(":", 1)
             shown = os.path.join(corpus, other)
-        check_refusal(ankle, r["file"], args, shown, line, r["fragment"], r["exit"], os.path.dirname(out), tmp)
+        check_refusal(ankle, case, args, shown, line, r["fragment"], r["exit"], os.path.dirname(out), tmp)
     return len(rows)
 
 

@@ -21,7 +21,7 @@ import tempfile
 
 REASONS = {"no_convergence", "dislocation", "unstable", "non_finite"}
 PATHS = {"newton", "assembler", "ipopt"}
-TEXT_COLUMNS = {"solver", "reason"}
+TEXT_COLUMNS = {"solver", "reason", "last_path"}
 # Numbers that describe the pose and the elements, meaningless where the point failed.
 POSE_COLUMNS = ("theta_deg", "x_mm", "y_mm", "dtheta_deg")
 
@@ -81,11 +81,13 @@ def check_csv(path, case, expect_all_solved):
         if r["solver"] == "failed":
             failed += 1
             check(r["reason"] in REASONS, f"{where}: failed with reason {r['reason']!r}, not one of {sorted(REASONS)}")
+            check(r["last_path"] in PATHS, f"{where}: failed, last path tried {r['last_path']!r}")
             for column in POSE_COLUMNS:
                 check(r[column] == "", f"{where}: failed, yet {column} = {r[column]!r} (must be empty)")
         else:
             check(r["solver"] in PATHS, f"{where}: solver {r['solver']!r}")
             check(r["reason"] == "", f"{where}: solved, yet reason {r['reason']!r}")
+            check(r["last_path"] == "", f"{where}: solved, yet last_path {r['last_path']!r}")
             for column in POSE_COLUMNS:
                 check(r[column] != "", f"{where}: solved, yet {column} is empty")
     if expect_all_solved:

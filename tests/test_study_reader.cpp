@@ -114,7 +114,7 @@ TEST(StudyReader, StructureErrorsNameTheLine) {
 
 TEST(StudyReader, ValueErrorsNameTheLine) {
     EXPECT_EQ(errorOf(replaced(kStudy, "id=\"b\"", "id=\"a\"")), "study.xml:8: duplicate run id 'a'");
-    EXPECT_EQ(errorOf(replaced(kStudy, "m=\"7\"", "m=\"200\"")), "study.xml:8: run 'b': m must lie in [0, 200) (got 200)");
+    EXPECT_EQ(errorOf(replaced(kStudy, "m=\"7\"", "m=\"200\"")), "study.xml:8: run 'b': m must lie in (0, 200) (got 200)");
     EXPECT_EQ(errorOf(replaced(kStudy, "mat_mod=\"0\"", "mat_mod=\"100\"")),
               "study.xml:8: run 'b': mat_mod [%] must lie in [0, 100) (got 100)");
     EXPECT_EQ(errorOf(replaced(kStudy, "geo_mod=\"1.5\"", "geo_mod=\"-1\"")),

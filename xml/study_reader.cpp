@@ -127,7 +127,7 @@ private:
             xml::fail(file_, e, who + "mat_mod [%] must lie in [0, 100) (got " + num(r.mat_mod_pct) + ")");
         r.m = xml::requiredDouble(file_, e, "m");
         // Eq. (2)'s factor 1 + m/200 − rand·m/100 must stay positive.
-        if (r.m < 0 || r.m >= 200) xml::fail(file_, e, who + "m must lie in [0, 200) (got " + num(r.m) + ")");
+        if (!(r.m > 0) || r.m >= 200) xml::fail(file_, e, who + "m must lie in (0, 200) (got " + num(r.m) + ")");
         r.candidates = xml::requiredInt(file_, e, "candidates");
         if (r.candidates < 1)
             xml::fail(file_, e, who + "candidates must be at least 1 (got " + std::to_string(r.candidates) + ")");

@@ -6,17 +6,12 @@
 #include <exception>
 #include <memory>
 #include <mutex>
-#include <stdexcept>
 #include <thread>
-
-#include "app/study/mumps_lock.h"
 
 namespace ankle {
 
 EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vector<CandidateId>& todo, int threads,
                                  const ParallelCallbacks& callbacks) {
-    // Two workers may fall back on Ipopt at once; MUMPS inside it must see one at a time.
-    if (threads > 1 && !mumpsCallsSerialized()) throw std::runtime_error("MUMPS calls are not serialized");
     const size_t n = todo.size();
     threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<size_t>(n, 1))));
 

@@ -4,6 +4,7 @@
 // (and so its own Simbody system); the calling thread receives the records strictly in
 // the order of the list, whatever the threads' timing. So the output does not depend on
 // the number of threads, and a consumer can append records to a file as they complete.
+// (Ipopt's linear solver, MUMPS, is not thread-safe; model/ipopt_statics.cpp serializes it.)
 #pragma once
 
 #include <functional>
