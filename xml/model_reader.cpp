@@ -26,11 +26,7 @@ public:
     ModelDescription read(const XMLElement& root) const {
         xml::checkAttributes(file_, root, {"name", "version"});
         xml::checkChildren(file_, root, {"units", "bodies", "joint", "ligaments", "contacts", "load", "solver"});
-        const int version = xml::optionalInt(file_, root, "version", kFormatVersion);
-        if (version != kFormatVersion)
-            xml::fail(file_, root,
-                      "unsupported format version " + std::to_string(version) + " (this program reads version " +
-                          std::to_string(kFormatVersion) + ")");
+        xml::checkFormatVersion(file_, root, kFormatVersion);
 
         ModelDescription model;
         model.name = xml::optionalString(file_, root, "name", "");

@@ -42,11 +42,7 @@ public:
     StudyDescription read(const XMLElement& root) const {
         xml::checkAttributes(file_, root, {"name", "version"});
         xml::checkChildren(file_, root, {"base_model", "perturb", "approaches", "runs"});
-        const int version = xml::optionalInt(file_, root, "version", kFormatVersion);
-        if (version != kFormatVersion)
-            xml::fail(file_, root,
-                      "unsupported format version " + std::to_string(version) + " (this program reads version " +
-                          std::to_string(kFormatVersion) + ")");
+        xml::checkFormatVersion(file_, root, kFormatVersion);
         StudyDescription s;
         s.name = xml::optionalString(file_, root, "name", "");
         s.source_file = file_;

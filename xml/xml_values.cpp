@@ -376,4 +376,12 @@ bool optionalBool(const std::string& file, const tinyxml2::XMLElement& element, 
     return v ? parseBool(file, element, name, v) : fallback;
 }
 
+void checkFormatVersion(const std::string& file, const tinyxml2::XMLElement& root, int supported) {
+    const int version = optionalInt(file, root, "version", supported);
+    if (version != supported)
+        fail(file, root,
+             "unsupported format version " + std::to_string(version) + " (this program reads version " +
+                 std::to_string(supported) + ")");
+}
+
 }  // namespace ankle::xml

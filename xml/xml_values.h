@@ -81,6 +81,9 @@ double optionalDouble(const std::string& file, const tinyxml2::XMLElement& eleme
 int requiredInt(const std::string& file, const tinyxml2::XMLElement& element, const char* name);
 int optionalInt(const std::string& file, const tinyxml2::XMLElement& element, const char* name, int fallback);
 
+// The root's optional `version` attribute must be the one this program reads.
+void checkFormatVersion(const std::string& file, const tinyxml2::XMLElement& root, int supported);
+
 // Exactly "true" or "false".
 bool requiredBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name);
 bool optionalBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name, bool fallback);

@@ -3,8 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "model/ankle_system.h"
-#include "model/load_sweep.h"
-#include "model/statics.h"
+#include "tests/benchmarks/statics_benchmarks.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"
 
@@ -17,28 +16,11 @@ const ankle::ModelDescription& referenceModel() {
 }
 
 void BM_EquilibriumFromPreviousStep(benchmark::State& state) {
-    const ankle::ModelDescription& model = referenceModel();
-    ankle::AnkleSystem system(model);
-    ankle::StaticsSolver solver(system, model.solver);
-    const ankle::Equilibrium previous = solver.solve(ankle::Pose{}, 4.8);
-    for (auto _ : state) {
-        const ankle::Equilibrium e = solver.solve(previous.pose, 5.0);
-        benchmark::DoNotOptimize(e.residual);
-    }
+    ankle::bench::equilibriumFromPreviousStep(state, referenceModel());
 }
 BENCHMARK(BM_EquilibriumFromPreviousStep)->Unit(benchmark::kMicrosecond);
 
-void BM_WholeCurve(benchmark::State& state) {
-    const ankle::ModelDescription& model = referenceModel();
-    ankle::AnkleSystem system(model);
-    int solves = 0;
-    for (auto _ : state) {
-        const ankle::SweepResult sweep = ankle::solveSweep(system, model.load, model.solver);
-        solves = sweep.solves();
-        benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
-    }
-    state.counters["solves"] = solves;
-}
+void BM_WholeCurve(benchmark::State& state) { ankle::bench::wholeCurve(state, referenceModel()); }
 BENCHMARK(BM_WholeCurve)->Unit(benchmark::kMicrosecond);
 
 void BM_BuildSystem(benchmark::State& state) {

@@ -7,6 +7,7 @@
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
 #include "model/statics.h"
+#include "tests/benchmarks/statics_benchmarks.h"
 #include "xml/model_reader.h"
 
 namespace {
@@ -16,31 +17,11 @@ const ankle::ModelDescription& ankle3d() {
     return model;
 }
 
-void BM_WholeCurve3D(benchmark::State& state) {
-    const ankle::ModelDescription& model = ankle3d();
-    ankle::AnkleSystem system(model);
-    int solves = 0;
-    bool complete = true;
-    for (auto _ : state) {
-        const ankle::SweepResult sweep = ankle::solveSweep(system, model.load, model.solver);
-        solves = sweep.solves();
-        complete = complete && sweep.complete();
-        benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
-    }
-    if (!complete) state.SkipWithError("the curve did not solve");
-    state.counters["solves"] = solves;
-}
+void BM_WholeCurve3D(benchmark::State& state) { ankle::bench::wholeCurve(state, ankle3d()); }
 BENCHMARK(BM_WholeCurve3D)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumFromPreviousStep3D(benchmark::State& state) {
-    const ankle::ModelDescription& model = ankle3d();
-    ankle::AnkleSystem system(model);
-    ankle::StaticsSolver solver(system, model.solver);
-    const ankle::Equilibrium previous = solver.solve(ankle::Pose{}, 4.8);
-    for (auto _ : state) {
-        const ankle::Equilibrium e = solver.solve(previous.pose, 5.0);
-        benchmark::DoNotOptimize(e.residual);
-    }
+    ankle::bench::equilibriumFromPreviousStep(state, ankle3d());
 }
 BENCHMARK(BM_EquilibriumFromPreviousStep3D)->Unit(benchmark::kMicrosecond);
 
