@@ -51,8 +51,11 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n",
                 a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
                 rest.solved ? "solved" : reasonName(rest.reason));
-    std::printf("%10s %12s %10s %10s %10s %10s\n", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual",
-                "solver");
+    // A free joint also shows the coupled motions (from the rest location, but z).
+    const bool spatial = model.joint.type == JointType::Free;
+    std::printf("%10s %12s %10s %10s %10s %10s", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual", "solver");
+    if (spatial) std::printf(" %10s %10s %10s", "dinv [deg]", "dint [deg]", "z [mm]");
+    std::printf("\n");
     const int n = static_cast<int>(sweep.points.size());
     const int rows = std::min(n, 11);
     for (int k = 0; k < rows; ++k) {
@@ -63,9 +66,13 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
                         reasonName(e.reason));
             continue;
         }
-        std::printf("%10.3f %12.4f %10.4f %10.4f %10.2e %10s\n", p.moment_Nm,
-                    jointAngles(e.pose).flexion_deg - a.flexion_deg, e.pose.p_mm.x(), e.pose.p_mm.y(), e.residual,
-                    pathName(e.path));
+        const JointAngles b = jointAngles(e.pose);
+        std::printf("%10.3f %12.4f %10.4f %10.4f %10.2e %10s", p.moment_Nm, b.flexion_deg - a.flexion_deg,
+                    e.pose.p_mm.x(), e.pose.p_mm.y(), e.residual, pathName(e.path));
+        if (spatial)
+            std::printf(" %10.4f %10.4f %10.4f", b.inversion_deg - a.inversion_deg,
+                        b.internal_rotation_deg - a.internal_rotation_deg, e.pose.p_mm.z());
+        std::printf("\n");
     }
     printFailures(sweep);
 }
