@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "app/study/study_types.h"
+#include "model/study_description.h"
 
 namespace ankle {
 

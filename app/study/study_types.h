@@ -1,4 +1,4 @@
-// The prestrain study's data: its description, and what each candidate model yields.
+// The prestrain study's data: what each candidate model yields, and the summary.
 // Plain data shared by the study runner, the record files and the report.
 #pragma once
 
@@ -7,36 +7,9 @@
 #include <vector>
 
 #include "model/description.h"
+#include "model/study_description.h"
 
 namespace ankle {
-
-// One run of Table 1: bounds of the perturbation and the heuristic m of Eq. (2).
-struct StudyRun {
-    std::string id;
-    double geo_mod_mm = 0;   // ± bound on every attachment and sphere-centre coordinate
-    double mat_mod_pct = 0;  // ± bound on every A, B and E, in percent
-    double m = 5;            // Eq. (2): l_slack = l_rest (100 + m/2 − Rand·m)/100
-    int candidates = 500;
-    std::uint64_t seed = 1;
-    int line = 0;
-};
-
-struct StudyDescription {
-    std::string name;
-    std::string source_file;
-    std::string base_model_file;  // as written in the study file (resolved relative to it)
-    ModelDescription base;
-    std::vector<StudyRun> runs;
-    int random_approaches = 3;
-    bool perturb_geometry = true;
-    bool perturb_materials = true;
-    bool perturb_radii = false;
-
-    // The texts the description was read from, kept so that a shard's manifest can rebuild
-    // it anywhere (merge, resume) and so that a changed input is noticed.
-    std::string study_xml;
-    std::string base_model_xml;
-};
 
 // The approaches' names, in the order of their curves and errors.
 std::vector<std::string> approachNames(int random_approaches);  // "strain-free", "2% shortening", "random #0", ...
