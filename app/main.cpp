@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "app/commands.h"
+#include "app/study/study_runner.h"
 #include "model/input_error.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,9 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help
         // A bad command line is bad input: one line, exit 2, like a bad file.
         std::fprintf(stderr, "ankle: %s (see --help)\n", e.what());
+        return 2;
+    } catch (const ankle::DirectoryInUse& e) {
+        std::fprintf(stderr, "ankle: %s\n", e.what());
         return 2;
     } catch (const ankle::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -56,6 +56,12 @@ int runStudyCommand(const StudyArgs& a) {
                      study.source_file.c_str(), study.runs.size(), options.shard.str().c_str(), options.threads,
                      a.out.c_str());
     const StudyRunResult r = runStudy(study, options);
+    if (r.interrupted_by != 0) {
+        std::fprintf(stderr,
+                     "study interrupted: %d of %d candidates recorded; continue with: ankle study %s%s--out %s --resume\n",
+                     r.recorded, r.planned, a.study.c_str(), a.study.empty() ? "" : " ", a.out.c_str());
+        return 128 + r.interrupted_by;
+    }
     std::printf("%d candidates (%d computed, %d from earlier records), %d accepted, in %.1f s\n", r.planned,
                 r.computed, r.reused, r.accepted, r.wall_s);
     if (r.summarized)

@@ -26,9 +26,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_solver_failures
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_solver_failures.py --ankle $<TARGET_FILE:ankle>
                    --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
-  set_tests_properties(cli_invalid_inputs cli_solver_failures PROPERTIES TIMEOUT 600)
+  add_test(NAME cli_study_interrupt
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_study_interrupt.py --ankle $<TARGET_FILE:ankle>)
+  set_tests_properties(cli_invalid_inputs cli_solver_failures cli_study_interrupt PROPERTIES TIMEOUT 600)
 else()
-  message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures) are not run")
+  message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures, cli_study_interrupt) are not run")
 endif()
 ankle_test(test_free_joint test_free_joint.cpp)
 ankle_test(test_xml_input test_xml_input.cpp)

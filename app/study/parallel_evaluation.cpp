@@ -22,11 +22,12 @@ EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vecto
     std::atomic<bool> stop{false};
     std::exception_ptr failure;
     EvaluatorTimings total;
+    auto cancelled = [&] { return callbacks.cancelled && callbacks.cancelled(); };
 
     auto work = [&] {
         CandidateEvaluator evaluator(study);
         try {
-            for (size_t k; !stop && (k = next++) < n;) {
+            for (size_t k; !stop && !cancelled() && (k = next++) < n;) {
                 auto record = std::make_unique<CandidateRecord>(evaluator.evaluate(todo[k].run, todo[k].index));
                 std::lock_guard<std::mutex> lock(mutex);
                 slots[k] = std::move(record);
@@ -55,15 +56,22 @@ EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vecto
             std::unique_ptr<CandidateRecord> record;
             {
                 std::unique_lock<std::mutex> lock(mutex);
-                while (!slots[k] && !failure) {
-                    ready.wait_for(lock, std::chrono::milliseconds(200));
-                    if (!slots[k] && !failure && callbacks.idle) {
+                while (!slots[k] && !failure && !cancelled()) {
+                    ready.wait_for(lock, std::chrono::milliseconds(50));
+                    if (!slots[k] && !failure && !cancelled() && callbacks.idle) {
                         lock.unlock();
                         callbacks.idle();
                         lock.lock();
                     }
                 }
                 if (failure) break;
+                if (!slots[k]) {  // cancelled: let the workers finish what they started
+                    lock.unlock();
+                    join();
+                    lock.lock();
+                    if (failure) break;
+                    if (!slots[k]) break;
+                }
                 record = std::move(slots[k]);
             }
             callbacks.deliver(k, std::move(*record));

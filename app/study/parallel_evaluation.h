@@ -20,6 +20,10 @@ struct ParallelCallbacks {
     std::function<void(size_t k, CandidateRecord&& record)> deliver;
     // Called on the calling thread at least every ~200 ms while waiting (progress).
     std::function<void()> idle;
+    // Polled by the workers before each candidate and by the calling thread while waiting:
+    // when it returns true, no further candidate is started, the records already finished
+    // (in order, up to the first unfinished one) are delivered and evaluateInOrder returns.
+    std::function<bool()> cancelled;
 };
 
 // Evaluates `todo` on `threads` workers (at least 1). An exception in a worker stops the

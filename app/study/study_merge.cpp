@@ -95,6 +95,7 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
     result.candidates = static_cast<int>(records.size());
 
     makeDirectories(out_dir);
+    const DirectoryLock lock(out_dir);
     removeFinalOutputs(out_dir);
     StudyManifest merged = first;
     merged.shard = Shard{};

@@ -3,6 +3,7 @@
 // for the files.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "app/study/candidate_evaluator.h"
@@ -29,6 +30,30 @@ struct StudyRunResult {
     bool summarized = false;  // summary.json (and the report) written: an unsharded run
     double wall_s = 0;
     EvaluatorTimings timings;
+    // SIGINT or SIGTERM stopped the run (0: it was not interrupted): the finished records are
+    // in candidates.jsonl, and neither summary.json nor report.md is written.
+    int interrupted_by = 0;
+    int recorded = 0;  // records in candidates.jsonl at the end (== planned unless interrupted)
+};
+
+// Thrown when another study holds the directory's lock.
+class DirectoryInUse : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// An exclusive flock(2) on DIR/.lock (created if absent), held while the object lives; the
+// kernel releases it when the process dies, so a killed run leaves no stale lock. Throws
+// DirectoryInUse at once, without waiting, when another process holds it.
+class DirectoryLock {
+public:
+    explicit DirectoryLock(const std::string& dir);
+    ~DirectoryLock();
+    DirectoryLock(const DirectoryLock&) = delete;
+    DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+private:
+    int fd_ = -1;
 };
 
 // The file names in a study directory.
@@ -40,9 +65,11 @@ constexpr const char* kReport = "report.md";
 }  // namespace study_files
 
 // Runs `study` (as read; options.models is applied here) into options.out_dir:
-// removes a stale summary.json and report.md first, writes study.json, appends each record
+// takes the directory's lock (DirectoryLock) for the whole run, removes a stale summary.json and report.md first, writes study.json, appends each record
 // to candidates.jsonl in ordinal order as it finishes, and at the end, for an unsharded
-// run, writes summary.json and report.md atomically. Throws std::runtime_error when
+// run, writes summary.json and report.md atomically. SIGINT and SIGTERM, caught for the
+// duration of the run, stop it after the candidates in progress (result.interrupted_by).
+// Throws std::runtime_error when
 // resuming a directory that holds another study or records it cannot read.
 StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options);
 
