@@ -40,6 +40,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+add_subdirectory(description)
 add_subdirectory(model)
 add_subdirectory(xml)
 add_subdirectory(app)

@@ -1,7 +1,15 @@
 # The application layer: commands, reports and output files.
+# Output utilities shared by every command: JSON writing, atomic files, the directory lock,
+# clean stops on signals.
+add_library(ankle_common
+  common/json_writer.cpp
+  common/output_files.cpp
+  common/directory_lock.cpp
+  common/interrupt_guard.cpp
+)
+target_include_directories(ankle_common PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(ankle_app
-  json_writer.cpp
-  output_files.cpp
   response_table.cpp
   model_source.cpp
   solve_command.cpp
@@ -30,7 +38,7 @@ target_sources(ankle_app PRIVATE
   bench_study_command.cpp
 )
 target_include_directories(ankle_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ankle_app PUBLIC ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
+target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)

@@ -4,7 +4,7 @@
 
 #include "app/commands.h"
 #include "app/study/study_runner.h"
-#include "model/input_error.h"
+#include "description/input_error.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"ankle: static response and prestrain studies of multibody joint models (Simbody)"};

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 #include "model/pose_angles.h"
 
 namespace ankle {

@@ -4,7 +4,7 @@
 
 #include "app/commands.h"
 #include "app/model_source.h"
-#include "app/output_files.h"
+#include "app/common/output_files.h"
 #include "app/response_table.h"
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"

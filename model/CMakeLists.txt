@@ -1,8 +1,3 @@
-# The description: plain data and its validation (no Simbody).
-add_library(ankle_description validate.cpp)
-target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
-
 # The model: force laws, the Simbody system, statics.
 add_library(ankle_model
   force_laws.cpp

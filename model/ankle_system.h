@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "model/description.h"
+#include "description/description.h"
 #include "model/force_elements.h"
 #include "model/generalized_loads.h"
 #include "model/joint_forces.h"

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "model/validate.h"
+#include "description/validate.h"
 
 namespace ankle {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/description.h"
+#include "description/description.h"
 #include "model/force_laws.h"
 
 namespace ankle {

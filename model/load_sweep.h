@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "model/description.h"
+#include "description/description.h"
 #include "model/statics.h"
 
 namespace ankle {

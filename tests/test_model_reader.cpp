@@ -11,8 +11,8 @@
 #include <iterator>
 #include <string>
 
-#include "model/description.h"
-#include "model/input_error.h"
+#include "description/description.h"
+#include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"
 #include "xml/model_writer.h"

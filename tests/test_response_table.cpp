@@ -3,7 +3,7 @@
 
 #include <sstream>
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 #include "app/response_table.h"
 #include "support/reference_model.h"
 

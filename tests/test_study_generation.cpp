@@ -8,7 +8,7 @@
 
 #include "app/study/candidate_generator.h"
 #include "app/study/candidate_random.h"
-#include "model/validate.h"
+#include "description/validate.h"
 #include "xml/study_reader.h"
 
 namespace ankle {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/study_reader.h"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <string>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"
 

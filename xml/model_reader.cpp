@@ -5,8 +5,8 @@
 #include <cstring>
 #include <utility>
 
-#include "model/input_error.h"
-#include "model/validate.h"
+#include "description/input_error.h"
+#include "description/validate.h"
 #include "xml/xml_values.h"
 
 namespace ankle {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "model/description.h"
+#include "description/description.h"
 
 namespace ankle {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <set>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/default_study.h"
 #include "xml/model_reader.h"

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "model/study_description.h"
+#include "description/study_description.h"
 
 namespace ankle {
 

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string_view>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 
 namespace ankle::xml {
 namespace {

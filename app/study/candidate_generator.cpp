@@ -1,8 +1,8 @@
 #include "app/study/candidate_generator.h"
 
 #include "app/study/candidate_random.h"
-#include "model/input_error.h"
-#include "model/validate.h"
+#include "description/input_error.h"
+#include "description/validate.h"
 
 namespace ankle {
 namespace {

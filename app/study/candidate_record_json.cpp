@@ -1,6 +1,6 @@
 #include "app/study/candidate_record_json.h"
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 
 namespace ankle {
 namespace {

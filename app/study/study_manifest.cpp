@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 #include "app/study/json_reader.h"
 #include "xml/model_writer.h"
 #include "xml/study_reader.h"

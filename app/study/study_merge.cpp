@@ -4,7 +4,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "app/output_files.h"
+#include "app/common/output_files.h"
 #include "app/study/candidate_file.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"

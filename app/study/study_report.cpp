@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "app/json_writer.h"
-#include "app/output_files.h"
+#include "app/common/json_writer.h"
+#include "app/common/output_files.h"
 #include "app/study/gnuplot.h"
 #include "app/study/paper_values.h"
 

@@ -1,20 +1,14 @@
 #include "app/study/study_runner.h"
 
-#include <atomic>
-#include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include "app/output_files.h"
+#include "app/common/directory_lock.h"
+#include "app/common/interrupt_guard.h"
+#include "app/common/output_files.h"
 #include "app/study/base_response.h"
 #include "app/study/candidate_file.h"
 #include "app/study/candidate_record_json.h"
@@ -28,37 +22,6 @@ namespace ankle {
 namespace {
 
 std::string join(const std::string& dir, const char* file) { return dir + "/" + file; }
-
-// The signal that interrupted the run (0: none), set by the handler.
-std::atomic<int> g_interrupt{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
-
-extern "C" void onInterrupt(int signal) { g_interrupt.store(signal); }
-
-// Catches SIGINT and SIGTERM while it lives and restores the previous handlers. The handler
-// resets itself (SA_RESETHAND), so a second signal kills the program as usual.
-class InterruptGuard {
-public:
-    InterruptGuard() {
-        g_interrupt = 0;
-        struct sigaction action {};
-        action.sa_handler = onInterrupt;
-        sigemptyset(&action.sa_mask);
-        action.sa_flags = SA_RESETHAND;
-        sigaction(SIGINT, &action, &old_int_);
-        sigaction(SIGTERM, &action, &old_term_);
-    }
-    ~InterruptGuard() {
-        sigaction(SIGINT, &old_int_, nullptr);
-        sigaction(SIGTERM, &old_term_, nullptr);
-    }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-private:
-    struct sigaction old_int_ {};
-    struct sigaction old_term_ {};
-};
 
 // The records an earlier run left, checked against this run's study and share.
 struct Resumed {
@@ -103,28 +66,6 @@ Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options
 }
 
 }  // namespace
-
-DirectoryLock::DirectoryLock(const std::string& dir) {
-    const std::string path = dir + "/.lock";
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(path + ": cannot open the lock file: " + std::strerror(errno));
-    int rc;
-    do rc = ::flock(fd_, LOCK_EX | LOCK_NB);
-    while (rc != 0 && errno == EINTR);
-    if (rc != 0) {
-        const int err = errno;
-        ::close(fd_);
-        fd_ = -1;
-        if (err == EWOULDBLOCK)
-            throw DirectoryInUse(dir + " is in use by another study (lock " + path +
-                                 "); wait for it or use another --out");
-        throw std::runtime_error(path + ": cannot lock: " + std::strerror(err));
-    }
-}
-
-DirectoryLock::~DirectoryLock() {
-    if (fd_ >= 0) ::close(fd_);  // releases the lock
-}
 
 void removeFinalOutputs(const std::string& dir) {
     for (const char* f : {study_files::kSummary, study_files::kReport}) {
@@ -201,9 +142,9 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
         progress.update(static_cast<int>(written), result.accepted);
     };
     callbacks.idle = [&] { progress.update(static_cast<int>(written), result.accepted); };
-    callbacks.cancelled = [] { return g_interrupt.load() != 0; };
+    callbacks.cancelled = [] { return InterruptGuard::signal() != 0; };
     result.timings = evaluateInOrder(study, todo, options.threads, callbacks);
-    if (g_interrupt.load() == 0 || written == plan.size()) {
+    if (InterruptGuard::signal() == 0 || written == plan.size()) {
         writeEarlierUpTo(plan.size());
     } else {  // interrupted: keep the earlier records still to come (after a gap; --resume reads them)
         for (size_t p = written; p < plan.size(); ++p) {
@@ -216,7 +157,7 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     out.close();
     progress.finish();
     result.recorded = static_cast<int>(records.size());
-    result.interrupted_by = g_interrupt.load();
+    result.interrupted_by = InterruptGuard::signal();
     if (result.interrupted_by != 0 && result.recorded < result.planned) {
         result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return result;  // no summary: the directory stays unfinished, to be resumed

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/common/directory_lock.h"
 #include "app/study/candidate_evaluator.h"
 #include "app/study/study_plan.h"
 #include "app/study/study_types.h"
@@ -34,26 +35,6 @@ struct StudyRunResult {
     // in candidates.jsonl, and neither summary.json nor report.md is written.
     int interrupted_by = 0;
     int recorded = 0;  // records in candidates.jsonl at the end (== planned unless interrupted)
-};
-
-// Thrown when another study holds the directory's lock.
-class DirectoryInUse : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-// An exclusive flock(2) on DIR/.lock (created if absent), held while the object lives; the
-// kernel releases it when the process dies, so a killed run leaves no stale lock. Throws
-// DirectoryInUse at once, without waiting, when another process holds it.
-class DirectoryLock {
-public:
-    explicit DirectoryLock(const std::string& dir);
-    ~DirectoryLock();
-    DirectoryLock(const DirectoryLock&) = delete;
-    DirectoryLock& operator=(const DirectoryLock&) = delete;
-
-private:
-    int fd_ = -1;
 };
 
 // The file names in a study directory.

@@ -6,7 +6,7 @@
 #include <map>
 #include <numeric>
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 
 namespace ankle {
 namespace {

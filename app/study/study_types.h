@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "model/description.h"
-#include "model/study_description.h"
+#include "description/description.h"
+#include "description/study_description.h"
 
 namespace ankle {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 #include "model/load_sweep.h"
 #include "model/pose_angles.h"
 

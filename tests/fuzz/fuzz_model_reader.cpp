@@ -11,7 +11,7 @@
 #include <exception>
 #include <string>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 #include "xml/model_reader.h"
 #include "xml/model_writer.h"
 

@@ -12,7 +12,7 @@
 #include <exception>
 #include <string>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/study_reader.h"
 

@@ -1,7 +1,7 @@
 // Checks that a model description is consistent before anything is built from it.
 #pragma once
 
-#include "model/description.h"
+#include "description/description.h"
 
 namespace ankle {
 

@@ -1,9 +1,9 @@
-#include "model/validate.h"
+#include "description/validate.h"
 
 #include <cmath>
 #include <set>
 
-#include "model/input_error.h"
+#include "description/input_error.h"
 
 namespace ankle {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/output_files.h"
+#include "app/common/output_files.h"
 
 #include <fcntl.h>
 #include <unistd.h>

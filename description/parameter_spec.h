@@ -1,0 +1,53 @@
+// The one description of a thing that varies (a ligament law, a joint type, a prestrain
+// approach): a tag plus named parameters, each with its unit, default, allowed range,
+// whether the study perturbs it, and a one-line doc. The XML reader, the validation, the
+// writer, the study's perturbation, the records and the format's documentation are all
+// driven from these tables, so adding a kind is one table and its code, not ten edits.
+// The idea is MuJoCo's mjcf.schema and Simbody's ExponentialSpringParameters at this scale.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace ankle {
+
+struct ParameterSpec {
+    std::string name;  // the XML attribute and the records' key
+    std::string unit;  // as written in files: "N", "mm", "MPa", "-"
+    // NaN: the parameter is required.
+    double default_value = std::numeric_limits<double>::quiet_NaN();
+    // The allowed range; an open end excludes its bound.
+    double min = -std::numeric_limits<double>::infinity();
+    double max = std::numeric_limits<double>::infinity();
+    bool min_open = false;
+    bool max_open = false;
+    bool perturbed = false;  // scaled by the study's mat_mod
+    std::string doc;         // one line, for xml/README.md
+
+    bool required() const { return std::isnan(default_value); }
+    bool inRange(double v) const {
+        if (!std::isfinite(v)) return false;
+        if (min_open ? !(v > min) : !(v >= min)) return false;
+        if (max_open ? !(v < max) : !(v <= max)) return false;
+        return true;
+    }
+    // "> 0", "in [0, 1)", "any": the range as the messages and the documentation say it.
+    std::string rangeText() const;
+};
+
+// One kind of a thing that varies: its tag in the files and its parameters, in order.
+struct KindSpec {
+    std::string tag;
+    std::string doc;
+    std::vector<ParameterSpec> parameters;
+
+    const ParameterSpec* find(const std::string& name) const {
+        for (const ParameterSpec& p : parameters)
+            if (p.name == name) return &p;
+        return nullptr;
+    }
+};
+
+}  // namespace ankle
