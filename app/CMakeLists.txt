@@ -42,5 +42,14 @@ target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11:
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)
-# The study report (issue 3): report.md and its figures, drawn with gnuplot.
-target_sources(ankle_app PRIVATE study/study_report.cpp study/gnuplot.cpp)
+# The study report: report.md (its tables) and its figures, drawn with gnuplot.
+target_sources(ankle_app PRIVATE
+  report/report_format.cpp
+  report/report_rows.cpp
+  report/report_tables.cpp
+  report/figure_style.cpp
+  report/figure_writer.cpp
+  report/study_figures.cpp
+  report/gnuplot.cpp
+  report/study_report.cpp
+)

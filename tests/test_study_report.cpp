@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "app/study/gnuplot.h"
-#include "app/study/study_report.h"
+#include "app/report/gnuplot.h"
+#include "app/report/study_report.h"
 #include "app/study/study_types.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"

@@ -15,7 +15,7 @@
 #include "app/study/parallel_evaluation.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_progress.h"
-#include "app/study/study_report.h"
+#include "app/report/study_report.h"
 #include "app/study/study_summary.h"
 
 namespace ankle {

@@ -1,6 +1,6 @@
-// The published values of the study this program reproduces: Ciszkiwicz, "Analyzing
-// ligament prestrain in a multibody model of an ankle joint with random sampling"
-// (../shared/seed/000_1bbbbd027ac4903b.txt), Tables 1–3 and section 3.1, as printed.
+// The published values of the study this program reproduces: A. Ciszkiewicz, "Analyzing
+// ligament prestrain in a multibody model of an ankle joint with random sampling", Acta of
+// Bioengineering and Biomechanics (2024), Tables 1–3 and section 3.1, as printed.
 #pragma once
 
 #include <cmath>

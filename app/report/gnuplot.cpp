@@ -1,4 +1,4 @@
-#include "app/study/gnuplot.h"
+#include "app/report/gnuplot.h"
 
 #include <fcntl.h>
 #include <signal.h>

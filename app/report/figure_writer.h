@@ -1,0 +1,51 @@
+// Drawing one figure with gnuplot into the report's figures/ folder: the data files it
+// needs, the script, and the image written into place only when gnuplot succeeded.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/report/gnuplot.h"
+
+namespace ankle::report {
+
+class FigureWriter;
+
+struct FigureOutcome {
+    std::string file;  // relative to the report: figures/NAME.png
+    std::string title;
+    std::string caption;
+    bool drawn = false;
+    std::string why_not;
+    std::string details;  // the end of gnuplot's messages, when it failed
+};
+
+struct FigurePlan {
+    std::string stem;  // file name without extension
+    std::string title;
+    std::string caption;
+    int width = 900, height = 650;
+    std::function<std::string(FigureWriter&)> script;  // the body after the terminal lines
+};
+
+class FigureWriter {
+public:
+    FigureWriter(std::string fig_dir, GnuplotTerminal term) : dir_(std::move(fig_dir)), term_(std::move(term)) {}
+
+    // A temporary data file for the figure being drawn; removed when it is done.
+    std::string data(const std::string& content);
+
+    // Runs gnuplot on the plan's script; the image reaches figures/ through
+    // writeFileAtomically, like every other output, and a failed figure leaves none.
+    FigureOutcome draw(const FigurePlan& plan);
+
+private:
+    std::string dir_;
+    GnuplotTerminal term_;
+    std::vector<std::string> pending_;
+    std::string data_error_;
+    int counter_ = 0;
+};
+
+}  // namespace ankle::report

@@ -1,0 +1,97 @@
+#include "app/report/study_report.h"
+
+#include <unistd.h>
+
+#include <sstream>
+
+#include "app/common/output_files.h"
+#include "app/report/figure_writer.h"
+#include "app/report/report_rows.h"
+#include "app/report/report_tables.h"
+#include "app/report/study_figures.h"
+
+namespace ankle {
+
+using namespace report;
+
+namespace {
+
+std::string markdown(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows,
+                     const std::vector<const CandidateRecord*>& sorted, const std::vector<FigureOutcome>& figures,
+                     const GnuplotTerminal& term) {
+    std::ostringstream md;
+    md << "# Prestrain study" << (study.name.empty() ? "" : ": " + study.name) << "\n\n";
+    if (!study.source_file.empty()) md << "Study description: `" << study.source_file << "`  \n";
+    md << "Base model: " << (study.base.name.empty() ? "(unnamed)" : study.base.name);
+    if (!study.base_model_file.empty()) md << " (`" << study.base_model_file << "`)";
+    md << ", " << study.base.ligaments.size() << " ligaments, " << study.base.contacts.size()
+       << " contact pairs, load " << param(study.base.load.moment_min_Nm) << " to "
+       << param(study.base.load.moment_max_Nm) << " N·m in " << study.base.load.steps << " steps  \n";
+    std::vector<std::string> perturbed;
+    if (study.perturb_geometry) perturbed.push_back("attachments and sphere centres (±geo_mod)");
+    if (study.perturb_radii) perturbed.push_back("sphere radii");
+    if (study.perturb_materials) perturbed.push_back("A, B and E (±mat_mod)");
+    md << "Perturbed: " << (perturbed.empty() ? "nothing" : numberList(perturbed)) << "; "
+       << study.random_approaches << " random approaches.\n\n";
+    md << "The paper's values are those of A. Ciszkiewicz, *Analyzing ligament prestrain in a multibody model of "
+          "an ankle joint with random sampling*, Acta of Bioengineering and Biomechanics (2024), Tables 1–3 and "
+          "section 3.1. They are shown beside ours only for runs "
+          "whose (geo_mod, mat_mod, m) match a run of the paper's Table 1, else “–”. **Our base model is the "
+          "project's reconstruction** of the paper's ankle (its published parameters are not available), so our "
+          "values are expected to differ from the paper's in magnitude: compare the trends (how prestrain grows with "
+          "m and geo_mod, which approach comes closest), not the numbers.\n\n";
+
+    md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
+       << paperFindings(study, summary, rows) << rejectionsSection(sorted, rows);
+
+    // Figures.
+    md << "## Figures\n\n";
+    if (!term.available) {
+        md << "> **Figures were skipped:** " << term.why_not
+           << ". They are drawn with gnuplot (Debian package `gnuplot-nox`, installed by `./install-deps.sh`); "
+              "install it and write the report again to get them. The tables above are complete.\n\n";
+    } else {
+        for (const FigureOutcome& f : figures) {
+            md << "### " << f.title << "\n\n";
+            if (f.drawn) md << "![" << f.title << "](" << f.file << ")\n\n" << f.caption << "\n\n";
+            else {
+                md << "> **This figure could not be drawn:** " << cell(f.why_not) << "\n\n";
+                if (!f.details.empty()) md << "```\n" << f.details << "\n```\n\n";
+            }
+        }
+        md << "Drawn with gnuplot " << term.version << " (terminal " << term.name << ").\n";
+    }
+    return md.str();
+}
+
+}  // namespace
+
+void writeStudyReport(const StudyDescription& study, const std::vector<CandidateRecord>& records,
+                      const StudySummary& summary, const std::string& dir) {
+    makeDirectories(dir);
+    const std::string fig_dir = dir + "/figures";
+    makeDirectories(fig_dir);
+
+    const std::vector<RunRow> rows = runRows(study, summary);
+    const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
+    const std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
+
+    const GnuplotTerminal term = probeGnuplot(fig_dir);
+    std::vector<FigureOutcome> figures;
+    if (term.available) {
+        FigureWriter writer(fig_dir, term);
+        for (const FigurePlan& plan : plans) {
+            figures.push_back(writer.draw(plan));
+            // A figure of the other format left by an earlier report would now be stale.
+            const std::string other = fig_dir + "/" + plan.stem + (term.extension == ".png" ? ".svg" : ".png");
+            ::unlink(other.c_str());
+        }
+    } else {
+        for (const FigurePlan& plan : plans)
+            for (const char* ext : {".png", ".svg"}) ::unlink((fig_dir + "/" + plan.stem + ext).c_str());
+    }
+
+    writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, figures, term));
+}
+
+}  // namespace ankle
