@@ -44,7 +44,6 @@ CandidateFileContents readCandidateFile(const std::string& path, const StudyDesc
         }
         out.records.push_back(std::move(stored));
         start = end + 1;
-        out.complete_bytes = static_cast<long long>(start);
     }
     return out;
 }

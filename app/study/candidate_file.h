@@ -18,7 +18,6 @@ struct StoredRecord {
 
 struct CandidateFileContents {
     std::vector<StoredRecord> records;  // in file order
-    long long complete_bytes = 0;       // the length up to the end of the last complete line
     bool truncated_tail = false;        // an unterminated last line was found (and ignored)
 };
 
