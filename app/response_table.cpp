@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "app/common/json_writer.h"
+#include "description/joint_types.h"
 #include "model/pose_angles.h"
 
 namespace ankle {
@@ -10,13 +11,23 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A joint type's reported coordinate beyond theta, x and y (description/joint_types.h).
+double reported(const std::string& name, const JointAngles& a, const Pose& pose) {
+    if (name == "inversion_deg") return a.inversion_deg;
+    if (name == "internal_rotation_deg") return a.internal_rotation_deg;
+    if (name == "z_mm") return pose.p_mm.z();
+    return kNaN;
+}
+
 std::vector<std::string> columnsFor(const AnkleSystem& system) {
     std::vector<std::string> c = {"moment_Nm", "theta_deg", "x_mm", "y_mm", "dtheta_deg", "residual", "solver"};
-    if (system.jointType() == JointType::Free) {
-        for (const char* extra : {"inversion_deg", "internal_rotation_deg", "z_mm", "residual_Mx_Nmm",
-                                  "residual_My_Nmm", "residual_Mz_Nmm", "residual_Fx_N", "residual_Fy_N", "residual_Fz_N"})
+    const JointTypeSpec& joint = jointTypeSpec(system.jointType());
+    for (const std::string& extra : joint.extra_reported) c.push_back(extra);
+    // A planar joint's residual components are its three mobilities: the residual says enough.
+    if (!joint.planar)
+        for (const char* extra : {"residual_Mx_Nmm", "residual_My_Nmm", "residual_Mz_Nmm", "residual_Fx_N",
+                                  "residual_Fy_N", "residual_Fz_N"})
             c.push_back(extra);
-    }
     for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason", "last_path"}) c.push_back(extra);
     for (const CentralElement& e : system.forces().elements()) {
         if (e.kind == ElementKind::Ligament) {
@@ -39,12 +50,10 @@ std::vector<Cell> rowFor(AnkleSystem& system, double moment_Nm, const Equilibriu
     std::vector<Cell> r = {Cell::of(moment_Nm), num(a.flexion_deg), num(e.pose.p_mm.x()), num(e.pose.p_mm.y()),
                            num(a.flexion_deg - rest_theta_deg), Cell::of(e.residual),
                            Cell::of(ok ? pathName(e.path) : "failed")};
-    if (system.jointType() == JointType::Free) {
-        r.push_back(num(a.inversion_deg));
-        r.push_back(num(a.internal_rotation_deg));
-        r.push_back(num(e.pose.p_mm.z()));
+    const JointTypeSpec& joint = jointTypeSpec(system.jointType());
+    for (const std::string& extra : joint.extra_reported) r.push_back(num(reported(extra, a, e.pose)));
+    if (!joint.planar)
         for (int i = 0; i < 6; ++i) r.push_back(Cell::of(i < e.Q.size() ? e.Q[i] : kNaN));
-    }
     r.push_back(Cell::of(static_cast<double>(e.iterations)));
     r.push_back(Cell::of(e.min_eigenvalue));
     r.push_back(Cell::of(static_cast<double>(subdivisions)));
@@ -112,7 +121,7 @@ std::string responseJson(const ResponseTable& t, const ModelDescription& model) 
     w.beginObject();
     w.field("model", model.name);
     w.field("source", model.source_file);
-    w.field("joint", model.joint.type == JointType::Planar ? "planar" : "free");
+    w.field("joint", jointTypeSpec(model.joint.type).name);
     w.field("tolerance", model.solver.tolerance);
     w.key("units").beginObject().field("length", "mm").field("force", "N").field("moment", "N*m")
         .field("residual", "N + N*mm").field("angle", "deg").endObject();

@@ -6,6 +6,7 @@
 #include "app/model_source.h"
 #include "app/common/output_files.h"
 #include "app/response_table.h"
+#include "description/joint_types.h"
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
 #include "model/pose_angles.h"
@@ -52,7 +53,7 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
                 a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
                 rest.solved ? "solved" : reasonName(rest.reason));
     // A free joint also shows the coupled motions (from the rest location, but z).
-    const bool spatial = model.joint.type == JointType::Free;
+    const bool spatial = !jointTypeSpec(model.joint.type).extra_reported.empty();
     std::printf("%10s %12s %10s %10s %10s %10s", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual", "solver");
     if (spatial) std::printf(" %10s %10s %10s", "dinv [deg]", "dint [deg]", "z [mm]");
     std::printf("\n");

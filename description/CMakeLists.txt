@@ -1,4 +1,13 @@
 # The description: plain data and its validation (no Simbody), shared by every layer below.
-add_library(ankle_description validate.cpp parameter_spec.cpp)
+# The ligament laws (description/laws/) are plain functions of a length, so the statics in
+# model/ and the reader, validation and documentation all use the one definition.
+add_library(ankle_description
+  validate.cpp
+  parameter_spec.cpp
+  slack_length.cpp
+  joint_types.cpp
+  ligament_laws.cpp
+  laws/exponential_law.cpp
+)
 target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "description/parameter_values.h"
+
 namespace ankle {
 
 enum class JointType { Planar, Free };
@@ -16,7 +18,8 @@ struct Body {
     int line = 0;
 };
 
-// The joint between the fixed and the moving segment. Planar: θ about z, x, y.
+// The joint between the fixed and the moving segment; description/joint_types.h says what
+// each type is.
 struct Joint {
     JointType type = JointType::Planar;
     std::string parent;  // the fixed body
@@ -30,19 +33,22 @@ struct Attachment {
     int line = 0;
 };
 
+// description/slack_length.h has their attribute names and ranges.
 enum class SlackKind {
-    Factor,  // slack = factor × length at the reference pose (1 = strain-free)
-    Length   // slack given explicitly [mm]
+    Factor,          // slack = factor × length at the reference pose (1 = strain-free)
+    Length,          // slack given explicitly [mm]
+    ReferenceStrain  // slack = length at the reference pose / (1 + strain)
 };
 
 struct Ligament {
     std::string name;
     Attachment origin;
     Attachment insertion;
-    double A_N = 0;  // force scale of Eq. (1) [N]
-    double B = 0;    // exponent of Eq. (1) [-]
+    // The force law's tag and its parameters by name (description/ligament_laws.h).
+    std::string law = "exponential";
+    ParameterValues parameters;
     SlackKind slack_kind = SlackKind::Factor;
-    double slack_value = 1.0;  // factor [-] or length [mm]
+    double slack_value = 1.0;  // factor [-], length [mm] or reference strain [-]
     int line = 0;
 };
 

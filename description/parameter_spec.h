@@ -13,6 +13,10 @@
 
 namespace ankle {
 
+// For the tables of specs: a required parameter has no default, an unbounded range no end.
+constexpr double kRequired = std::numeric_limits<double>::quiet_NaN();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 struct ParameterSpec {
     std::string name;  // the XML attribute and the records' key
     std::string unit;  // as written in files: "N", "mm", "MPa", "-"
@@ -35,6 +39,8 @@ struct ParameterSpec {
     }
     // "> 0", "in [0, 1)", "any": the range as the messages and the documentation say it.
     std::string rangeText() const;
+    // "A [N]", "B": the name with its unit, as the messages say it.
+    std::string nameWithUnit() const { return unit == "-" ? name : name + " [" + unit + "]"; }
 };
 
 // One kind of a thing that varies: its tag in the files and its parameters, in order.
@@ -49,5 +55,10 @@ struct KindSpec {
         return nullptr;
     }
 };
+
+// The markdown table of a kind's parameters, as xml/README.md shows it (a test checks that
+// the README holds exactly this text).
+// `no_default` is what the default column shows for a parameter without a default.
+std::string markdownTable(const KindSpec& kind, const std::string& no_default = "*required*");
 
 }  // namespace ankle

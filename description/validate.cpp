@@ -4,6 +4,9 @@
 #include <set>
 
 #include "description/input_error.h"
+#include "description/joint_types.h"
+#include "description/ligament_laws.h"
+#include "description/slack_length.h"
 
 namespace ankle {
 namespace {
@@ -20,6 +23,42 @@ struct Checker {
     void positive(double v, int line, const std::string& what) const {
         finite(v, line, what);
         if (!(v > 0)) fail(line, what + " must be > 0 (got " + std::to_string(v) + ")");
+    }
+    // A value against its spec: "ligament 'ATT' A [N] must be > 0 (got 0.000000)".
+    void inRange(const ParameterSpec& spec, double v, int line, const std::string& who) const {
+        const std::string what = who + " " + spec.nameWithUnit();
+        finite(v, line, what);
+        if (!spec.inRange(v)) fail(line, what + " must be " + spec.rangeText() + " (got " + std::to_string(v) + ")");
+    }
+    // The law is known, every parameter is one of its own and in range, none is missing.
+    void lawParameters(const Ligament& l, const std::string& who) const {
+        const KindSpec* law = findLigamentLaw(l.law);
+        if (!law) {
+            std::string known;
+            for (const KindSpec& k : ligamentLawSpecs()) known += (known.empty() ? "'" : ", '") + k.tag + "'";
+            fail(l.line, who + " has unknown law '" + l.law + "' (known: " + known + ")");
+        }
+        std::set<std::string> seen;
+        for (const ParameterValue& v : l.parameters.all()) {
+            if (!seen.insert(v.name).second) fail(l.line, who + " gives " + v.name + " twice");
+            const ParameterSpec* spec = law->find(v.name);
+            if (!spec) {
+                std::string owner;
+                for (const KindSpec& k : ligamentLawSpecs())
+                    if (k.find(v.name)) owner = k.tag;
+                fail(l.line, who + ": " + v.name + " is a parameter of law '" + (owner.empty() ? "?" : owner) +
+                                 "', not of '" + l.law + "' (" + l.law + " takes " + parameterNames(*law) + ")");
+            }
+            inRange(*spec, v.value, l.line, who);
+        }
+        for (const ParameterSpec& p : law->parameters)
+            if (p.required() && !l.parameters.has(p.name))
+                fail(l.line, who + " (law '" + l.law + "') needs " + p.nameWithUnit());
+    }
+    static std::string parameterNames(const KindSpec& k) {
+        std::string s;
+        for (const ParameterSpec& p : k.parameters) s += (s.empty() ? "" : ", ") + p.name;
+        return s;
     }
     void finitePoint(const Eigen::Vector3d& p, int line, const std::string& what) const {
         if (!p.allFinite()) fail(line, what + " must have finite coordinates");
@@ -41,7 +80,7 @@ struct Checker {
 }  // namespace
 
 Eigen::Vector3d projected(const ModelDescription& model, const Eigen::Vector3d& point_mm) {
-    if (model.joint.type == JointType::Planar) return {point_mm.x(), point_mm.y(), 0.0};
+    if (jointTypeSpec(model.joint.type).planar) return {point_mm.x(), point_mm.y(), 0.0};
     return point_mm;
 }
 
@@ -50,8 +89,12 @@ double referenceLength(const ModelDescription& model, const Ligament& ligament) 
 }
 
 double slackLength(const ModelDescription& model, const Ligament& ligament) {
-    return ligament.slack_kind == SlackKind::Length ? ligament.slack_value
-                                                    : ligament.slack_value * referenceLength(model, ligament);
+    switch (ligament.slack_kind) {
+        case SlackKind::Length: return ligament.slack_value;
+        case SlackKind::ReferenceStrain: return referenceLength(model, ligament) / (1 + ligament.slack_value);
+        case SlackKind::Factor: break;
+    }
+    return ligament.slack_value * referenceLength(model, ligament);
 }
 
 void validateModel(const ModelDescription& model) {
@@ -85,14 +128,10 @@ void validateModel(const ModelDescription& model) {
         if (bo.name == bi.name) c.fail(l.line, who + " must connect the two bodies (both ends on '" + bo.name + "')");
         c.finitePoint(l.origin.point_mm, l.origin.line, who + " origin");
         c.finitePoint(l.insertion.point_mm, l.insertion.line, who + " insertion");
-        c.positive(l.A_N, l.line, who + " A [N]");
-        c.positive(l.B, l.line, who + " B");
+        c.lawParameters(l, who);
         if (!(referenceLength(model, l) > 1e-9))
             c.fail(l.line, who + " has zero length at the reference pose");
-        if (l.slack_kind == SlackKind::Length)
-            c.positive(l.slack_value, l.line, who + " slack_length [mm]");
-        else
-            c.positive(l.slack_value, l.line, who + " slack_factor");
+        c.inRange(slackParameter(l.slack_kind), l.slack_value, l.line, who);
     }
 
     names.clear();
@@ -126,7 +165,7 @@ void validateModel(const ModelDescription& model) {
     if (!(ld.sweep_axis.norm() > 0)) c.fail(ld.line, "load axis must not be zero");
     c.finitePoint(ld.constant_moment_Nm, ld.line, "load constant moment");
     c.finitePoint(ld.constant_force_N, ld.line, "load constant force");
-    if (model.joint.type == JointType::Planar) {
+    if (jointTypeSpec(model.joint.type).planar) {
         const Eigen::Vector3d a = ld.sweep_axis.normalized();
         if (std::abs(a.x()) > 0 || std::abs(a.y()) > 0)
             c.fail(ld.line, "a planar joint takes a load axis along z only");

@@ -1,15 +1,25 @@
 #include "model/ankle_system.h"
 
 namespace ankle {
+namespace {
+
+// The Simbody side of description/joint_types.h: the mobilizer each joint type names.
+SimTK::MobilizedBody mobilizer(JointType type, SimTK::MobilizedBody& ground, const SimTK::Body& body) {
+    switch (type) {
+        case JointType::Planar:
+            return SimTK::MobilizedBody::Planar(ground, SimTK::Transform(), body, SimTK::Transform());
+        case JointType::Free: break;
+    }
+    return SimTK::MobilizedBody::Free(ground, SimTK::Transform(), body, SimTK::Transform());
+}
+
+}  // namespace
 
 AnkleSystem::AnkleSystem(const ModelDescription& model)
     : forces_(model), joint_type_(model.joint.type), matter_(system_), force_subsystem_(system_) {
     // Statics needs no inertia; Simbody needs some mass on a mobilized body.
     const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1)));
-    if (joint_type_ == JointType::Planar)
-        moving_ = SimTK::MobilizedBody::Planar(matter_.Ground(), SimTK::Transform(), body, SimTK::Transform());
-    else
-        moving_ = SimTK::MobilizedBody::Free(matter_.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    moving_ = mobilizer(joint_type_, matter_.Ground(), body);
 
     for (int i = 0; i < static_cast<int>(forces_.elements().size()); ++i) {
         auto* impl = new CentralForceElement(forces_, i, matter_.Ground(), moving_);

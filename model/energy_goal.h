@@ -18,7 +18,7 @@ namespace ankle {
 
 class EnergyGoal : public SimTK::AssemblyCondition {
 public:
-    // `anchor`: the pose the Assembler starts from (used by a free joint only).
+    // `anchor`: the pose the Assembler starts from, where the load's potential is anchored.
     // After `max_evaluations` goal evaluations it reports that it cannot evaluate, which
     // ends the Assembler's optimiser (the Assembler has no iteration limit of its own).
     EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm,
@@ -28,7 +28,7 @@ public:
     int calcGoalGradient(const SimTK::State& state, SimTK::Vector& gradient) const override;
 
 private:
-    // Free joint: the goal and its gradient with respect to the mobilities.
+    // The goal and its gradient with respect to the mobilities.
     double anchoredGoal(const Pose& pose, GenVector* dgoal_du) const;
 
     const GeneralizedLoads& loads_;

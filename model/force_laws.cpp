@@ -4,16 +4,6 @@
 
 namespace ankle {
 
-LawValue CableLaw::at(double l) const {
-    if (!(l > slack_mm)) return {};
-    const double e = std::exp(B * (l - slack_mm) / slack_mm);
-    LawValue v;
-    v.tension_N = A_N * (e - 1);
-    v.stiffness_N_mm = A_N * B / slack_mm * e;
-    v.energy_Nmm = A_N * (slack_mm / B * (e - 1) - (l - slack_mm));
-    return v;
-}
-
 HertzLaw HertzLaw::sphereSphere(bool ball_in_socket, double r1, double r2, double E1, double nu1, double E2,
                                 double nu2) {
     // For a ball in a socket r1 is the concave radius, whose curvature counts negative.

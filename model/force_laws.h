@@ -1,23 +1,11 @@
-// Scalar force laws of the two element kinds, in mm and N.
-// Each law gives the tension T(l) along the line between its two points (T > 0 pulls
-// the points together), its derivative, and the stored energy.
+// The contact's scalar force law, in mm and N (the ligaments' laws are in
+// description/laws/): the tension T(d) along the line between the two centres (T > 0
+// pulls them together), its derivative, and the stored energy.
 #pragma once
 
+#include "description/laws/law_value.h"
+
 namespace ankle {
-
-struct LawValue {
-    double tension_N = 0;      // T > 0 attracts the two points
-    double stiffness_N_mm = 0; // dT/dl
-    double energy_Nmm = 0;     // stored elastic energy [N·mm]
-};
-
-// Eq. (1): F = A(exp(B(l − l_s)/l_s) − 1) for l > l_s, else 0.
-struct CableLaw {
-    double A_N;
-    double B;
-    double slack_mm;
-    LawValue at(double length_mm) const;
-};
 
 // Hertz contact of two spheres, written in the distance d between their centres.
 // Ball in a socket: δ = d − (R_concave − R_convex), and the force pulls the centres together.

@@ -1,5 +1,5 @@
 // The joint's loads in the mobilities of its Simbody joint: the residual every statics
-// path drives to zero, its stiffness, and the total potential energy it derives from.
+// path drives to zero, and its stiffness.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +17,6 @@ using MotionMap = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 struct GeneralizedState {
     GenVector Q;             // generalized forces [N·mm for rotations, N for translations]
     GenMatrix K;             // stiffness −dQ/du (filled on request)
-    double energy_Nmm = 0;   // elastic energy plus the load's potential
 };
 
 class GeneralizedLoads {
@@ -53,7 +52,6 @@ public:
             out.Q.noalias() = H_.transpose() * eval_.wrench;
             if (with_stiffness) out.K.noalias() = -(H_.transpose() * eval_.dwrench * H_);
         }
-        out.energy_Nmm = eval_.elastic_energy_Nmm + forces_.loadPotential(pose, sweep_moment_Nm);
     }
 
     // The pose displaced by generalized displacements du.

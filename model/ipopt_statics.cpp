@@ -168,7 +168,6 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
         status = app->OptimizeTNLP(nlp);
     }
     out.pose = nlp->final_pose;
-    out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
     out.status = "Ipopt status " + std::to_string(static_cast<int>(status));
     return out;

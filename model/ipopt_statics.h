@@ -1,10 +1,12 @@
 // Ipopt's path for ill-conditioned statics: the same energy minimisation as the
 // Assembler's, through Ipopt's C++ TNLP interface (its C interface clashes with the copy
-// of Ipopt inside Simbody's SimTKmath). Planar joint: the total energy, with exact
-// gradient and Hessian, unbounded. Free joint: the energy of the load anchored at
-// `start` (model/anchored_load.h) with its exact gradient, kept within ±1 rad and ±10 mm
-// of `start` per mobility by a penalty that is zero inside that box; a start whose
-// gradient already meets the tolerance is returned without calling Ipopt.
+// of Ipopt inside Simbody's SimTKmath). For either joint type it minimises the energy of
+// the load anchored at `start` (model/anchored_load.h; for a planar joint that is the
+// total energy up to a constant) with its exact gradient and the symmetrised stiffness as
+// Hessian (exact for a planar joint; a free joint's leaves out the curvature of the
+// exponential map), kept within ±1 rad and ±10 mm of `start` per mobility by a penalty
+// that is zero inside that box. Ipopt is called even when `start` already meets the
+// tolerance; the caller finishes with Newton steps from the pose it returns.
 #pragma once
 
 #include "model/generalized_loads.h"
@@ -12,7 +14,6 @@
 namespace ankle {
 
 struct IpoptOutcome {
-    bool converged = false;
     Pose pose;
     int iterations = 0;
     std::string status;

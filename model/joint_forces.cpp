@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "description/joint_types.h"
 #include "description/validate.h"
 
 namespace ankle {
@@ -35,7 +36,7 @@ Pose Pose::displaced(const Vector6& d) const {
 }
 
 JointForces::JointForces(const ModelDescription& model) {
-    planar_ = model.joint.type == JointType::Planar;
+    planar_ = jointTypeSpec(model.joint.type).planar;
     sweep_axis_ = model.load.sweep_axis.normalized();
     constant_moment_Nmm_ = kNmmPerNm * model.load.constant_moment_Nm;
     constant_force_N_ = model.load.constant_force_N;
@@ -47,7 +48,8 @@ JointForces::JointForces(const ModelDescription& model) {
         const bool origin_fixed = onFixed(model, l.origin.body);
         e.on_fixed_mm = projected(model, origin_fixed ? l.origin.point_mm : l.insertion.point_mm);
         e.on_moving_mm = projected(model, origin_fixed ? l.insertion.point_mm : l.origin.point_mm);
-        e.cable = CableLaw{l.A_N, l.B, slackLength(model, l)};
+        e.law = makeLigamentLaw(l.law, l.parameters);
+        e.slack_mm = slackLength(model, l);
         elements_.push_back(e);
     }
     ligament_count_ = static_cast<int>(elements_.size());
@@ -111,7 +113,7 @@ ElementReport JointForces::report(const CentralElement& e, const Pose& pose) con
     const LawValue v = e.at(r.length_mm);
     r.energy_Nmm = v.energy_Nmm;
     if (e.kind == ElementKind::Ligament) {
-        r.strain = (r.length_mm - e.cable.slack_mm) / e.cable.slack_mm;
+        r.strain = (r.length_mm - e.slack_mm) / e.slack_mm;
         r.force_N = v.tension_N;
     } else {
         r.penetration_mm = std::max(0.0, e.hertz.penetration(r.length_mm));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "description/description.h"
+#include "description/ligament_laws.h"
 #include "model/force_laws.h"
 
 namespace ankle {
@@ -37,10 +38,13 @@ struct CentralElement {
     ElementKind kind = ElementKind::Ligament;
     Eigen::Vector3d on_fixed_mm;   // in the fixed segment's frame
     Eigen::Vector3d on_moving_mm;  // in the moving segment's frame
-    CableLaw cable{};              // when kind == Ligament
+    LigamentLaw law{};             // when kind == Ligament
+    double slack_mm = 0;           // when kind == Ligament
     HertzLaw hertz{};              // when kind == Contact
 
-    LawValue at(double distance_mm) const { return kind == ElementKind::Ligament ? cable.at(distance_mm) : hertz.at(distance_mm); }
+    LawValue at(double distance_mm) const {
+        return kind == ElementKind::Ligament ? lawAt(law, distance_mm, slack_mm) : hertz.at(distance_mm);
+    }
     double distance(const Pose& pose) const { return (pose.toFixed(on_moving_mm) - on_fixed_mm).norm(); }
 };
 
@@ -68,7 +72,7 @@ public:
     int ligamentCount() const { return ligament_count_; }
     const CentralElement& ligament(int i) const { return elements_[i]; }
     // Re-prestrain: set ligament i's slack length [mm].
-    void setSlackLength(int i, double slack_mm) { elements_[i].cable.slack_mm = slack_mm; }
+    void setSlackLength(int i, double slack_mm) { elements_[i].slack_mm = slack_mm; }
 
     // The external load at sweep moment M [N·m]: moment [N·mm] and force [N] in the fixed frame.
     Vector6 externalWrench(double sweep_moment_Nm) const;

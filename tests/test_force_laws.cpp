@@ -1,4 +1,4 @@
-// The two scalar laws against their closed forms, and each energy against its force.
+// The contact law against its closed form, and its energy against its force.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,28 +7,6 @@
 
 namespace ankle {
 namespace {
-
-TEST(CableLaw, IsEquationOneAboveSlackAndZeroBelow) {
-    const CableLaw law{10.0, 40.0, 20.0};
-    EXPECT_EQ(law.at(19.0).tension_N, 0);
-    EXPECT_EQ(law.at(20.0).tension_N, 0);
-    EXPECT_EQ(law.at(19.0).energy_Nmm, 0);
-    // 1 % strain: F = 10 (exp(0.4) − 1)
-    EXPECT_NEAR(law.at(20.2).tension_N, 10 * (std::exp(0.4) - 1), 1e-12);
-    EXPECT_NEAR(law.at(21.0).tension_N, 10 * (std::exp(2.0) - 1), 1e-11);
-    EXPECT_NEAR(law.at(21.0).stiffness_N_mm, 10 * 40 / 20.0 * std::exp(2.0), 1e-10);
-}
-
-TEST(CableLaw, EnergyDerivativeIsTheTension) {
-    const CableLaw law{13.0, 40.0, 29.6};
-    for (double l : {29.7, 30.0, 30.5, 31.2}) {
-        const double h = 1e-6;
-        const double dE = (law.at(l + h).energy_Nmm - law.at(l - h).energy_Nmm) / (2 * h);
-        EXPECT_NEAR(dE, law.at(l).tension_N, 1e-6 * (1 + law.at(l).tension_N)) << "l = " << l;
-        const double dT = (law.at(l + h).tension_N - law.at(l - h).tension_N) / (2 * h);
-        EXPECT_NEAR(dT, law.at(l).stiffness_N_mm, 1e-5 * law.at(l).stiffness_N_mm) << "l = " << l;
-    }
-}
 
 TEST(HertzLaw, BallInSocketClosedForm) {
     // R_concave = 22, R_convex = 21, E = 30 MPa, ν = 0.4 on both surfaces.

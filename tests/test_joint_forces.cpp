@@ -11,6 +11,13 @@
 namespace ankle {
 namespace {
 
+// The total potential energy: elastic energy plus the load's potential.
+double totalEnergy(const GeneralizedLoads& loads, const Pose& pose, double M) {
+    ForceEvaluation eval;
+    loads.forces().evaluate(pose, M, eval, false);
+    return eval.elastic_energy_Nmm + loads.forces().loadPotential(pose, M);
+}
+
 Pose loadedPose() {
     Pose p;
     p.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -58,15 +65,14 @@ TEST(JointForces, EnergyGradientIsMinusTheGeneralizedForce) {
     AnkleSystem system(model);
     const GeneralizedLoads loads(system.forces(), system.motionMap());
     const double M = 2.5;
-    GeneralizedState at, plus, minus;
+    GeneralizedState at;
     const Pose pose = loadedPose();
     loads.at(pose, M, at, true);
     for (int k = 0; k < loads.dofs(); ++k) {
         GenVector du = GenVector::Zero(loads.dofs());
         du[k] = 1e-6;
-        loads.at(loads.displaced(pose, du), M, plus, false);
-        loads.at(loads.displaced(pose, -du), M, minus, false);
-        const double dE = (plus.energy_Nmm - minus.energy_Nmm) / 2e-6;
+        const double dE = (totalEnergy(loads, loads.displaced(pose, du), M) -
+                           totalEnergy(loads, loads.displaced(pose, -du), M)) / 2e-6;
         EXPECT_NEAR(dE, -at.Q[k], 1e-5 * (1 + std::abs(at.Q[k]))) << "mobility " << k;
     }
 }
@@ -108,7 +114,8 @@ TEST(AnkleSystem, SimbodyForcesAndEnergyMatchTheJointForces) {
     ASSERT_EQ(f.size(), at.Q.size());
     for (int i = 0; i < f.size(); ++i) EXPECT_NEAR(f[i], at.Q[i], 1e-9 * (1 + std::abs(at.Q[i])));
 
-    EXPECT_NEAR(system.system().calcPotentialEnergy(s), at.energy_Nmm, 1e-9 * std::abs(at.energy_Nmm));
+    const double energy_Nmm = totalEnergy(loads, pose, M);
+    EXPECT_NEAR(system.system().calcPotentialEnergy(s), energy_Nmm, 1e-9 * std::abs(energy_Nmm));
 }
 
 TEST(AnkleSystem, ElementsReportLengthStrainAndForce) {
@@ -120,8 +127,8 @@ TEST(AnkleSystem, ElementsReportLengthStrainAndForce) {
     for (size_t i = 0; i < model.ligaments.size(); ++i) {
         const CentralElement& e = system.forces().elements()[i];
         const ElementReport& r = reports[i];
-        EXPECT_NEAR(r.strain, (r.length_mm - e.cable.slack_mm) / e.cable.slack_mm, 1e-15);
-        EXPECT_NEAR(r.force_N, e.cable.at(r.length_mm).tension_N, 1e-12);
+        EXPECT_NEAR(r.strain, (r.length_mm - e.slack_mm) / e.slack_mm, 1e-15);
+        EXPECT_NEAR(r.force_N, e.at(r.length_mm).tension_N, 1e-12);
     }
     const ElementReport& medial = reports[model.ligaments.size()];
     EXPECT_GE(medial.penetration_mm, 0);

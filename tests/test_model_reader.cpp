@@ -13,6 +13,7 @@
 
 #include "description/description.h"
 #include "description/input_error.h"
+#include "description/validate.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"
 #include "xml/model_writer.h"
@@ -126,8 +127,9 @@ void expectSameModel(const ModelDescription& a, const ModelDescription& b) {
         EXPECT_EQ(la.origin.point_mm, lb.origin.point_mm);
         EXPECT_EQ(la.insertion.body, lb.insertion.body);
         EXPECT_EQ(la.insertion.point_mm, lb.insertion.point_mm);
-        EXPECT_EQ(la.A_N, lb.A_N);
-        EXPECT_EQ(la.B, lb.B);
+        EXPECT_EQ(la.law, lb.law);
+        EXPECT_EQ(la.parameters.all().size(), lb.parameters.all().size());
+        for (const ParameterValue& v : la.parameters.all()) EXPECT_EQ(v.value, lb.parameters.at(v.name)) << v.name;
         EXPECT_EQ(la.slack_kind, lb.slack_kind);
         EXPECT_EQ(la.slack_value, lb.slack_value);
     }
@@ -218,8 +220,9 @@ TEST(ModelReader, ReadsTheReferencePlanarAnkle) {
         EXPECT_EQ(l.origin.point_mm, expected[i].origin);
         EXPECT_EQ(l.insertion.body, "talus_calcaneus");
         EXPECT_EQ(l.insertion.point_mm, expected[i].insertion);
-        EXPECT_EQ(l.A_N, expected[i].A);
-        EXPECT_EQ(l.B, expected[i].B);
+        EXPECT_EQ(l.law, "exponential");
+        EXPECT_EQ(l.parameters.at("A"), expected[i].A);
+        EXPECT_EQ(l.parameters.at("B"), expected[i].B);
         EXPECT_EQ(l.slack_kind, SlackKind::Factor);
         EXPECT_EQ(l.slack_value, 1.0);
         EXPECT_GT(l.line, 0);
@@ -350,6 +353,28 @@ TEST(ModelReader, ReadsSlackLengthsTwoConvexSpheresAndTheFullLoad) {
     EXPECT_EQ(m.solver.max_subdivisions, 0);
 }
 
+TEST(ModelReader, ReferenceStrainSetsTheSlackLength) {
+    const ModelDescription m = readModelString(with("slack_factor=\"1\"", "reference_strain=\"0.05\""), "test.xml");
+    const Ligament& l = m.ligaments[0];
+    EXPECT_EQ(l.slack_kind, SlackKind::ReferenceStrain);
+    EXPECT_EQ(l.slack_value, 0.05);
+    EXPECT_DOUBLE_EQ(slackLength(m, l), referenceLength(m, l) / 1.05);
+    // A negative reference strain is a ligament slack at the reference pose.
+    const ModelDescription n = readModelString(with("slack_factor=\"1\"", "reference_strain=\"-0.5\""), "test.xml");
+    EXPECT_DOUBLE_EQ(slackLength(n, n.ligaments[0]), 2 * referenceLength(n, n.ligaments[0]));
+    const ModelDescription back = readModelString(writeModelString(m), "written.xml");
+    EXPECT_EQ(back.ligaments[0].slack_kind, SlackKind::ReferenceStrain);
+    EXPECT_EQ(back.ligaments[0].slack_value, 0.05);
+}
+
+TEST(ModelReader, TheLawDefaultsToExponentialAndMayBeNamed) {
+    const ModelDescription m = readModelString(with("A=\"13\" B=\"40\"", "law=\"exponential\" B=\"40\" A=\"13\""), "t.xml");
+    EXPECT_EQ(m.ligaments[0].law, "exponential");
+    EXPECT_EQ(m.ligaments[1].law, "exponential");
+    EXPECT_EQ(m.ligaments[1].parameters.at("A"), 13.0);
+    EXPECT_EQ(m.ligaments[1].parameters.at("B"), 40.0);
+}
+
 TEST(ModelReader, AcceptsTheSpellingsOfNewtonMetre) {
     EXPECT_NO_THROW(readModelString(with("moment=\"N*m\"", "moment=\"N.m\""), "test.xml"));
     EXPECT_NO_THROW(readModelString(with("moment=\"N*m\"", "moment=\"N\xC2\xB7m\""), "test.xml"));
@@ -373,8 +398,8 @@ TEST(ModelWriter, WriteThenReadIsExactForEveryField) {
     m.ligaments[0].slack_kind = SlackKind::Length;
     m.ligaments[0].slack_value = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits
     m.ligaments[1].slack_value = 1.0 / 3.0;
-    m.ligaments[2].A_N = 1e-300;
-    m.ligaments[3].B = 123456789.123456789;
+    m.ligaments[2].parameters.set("A", 1e-300);
+    m.ligaments[3].parameters.set("B", 123456789.123456789);
     m.ligaments[4].origin.point_mm = {std::nextafter(1.0, 2.0), -2.5e-7, 1e21};
     m.contacts[1].first.concave = false;  // two convex spheres
     m.contacts[1].first.radius_mm = 30;
@@ -501,6 +526,26 @@ TEST(ModelReaderErrors, UnknownJointType) {
 TEST(ModelReaderErrors, BothSlackLengthAndSlackFactor) {
     expectError(with("slack_factor=\"1\"", "slack_factor=\"1\" slack_length=\"12\""), kAttLine,
                 {"ligament 'ATT'", "both slack_factor and slack_length"});
+}
+
+TEST(ModelReaderErrors, TwoSlackKinds) {
+    expectError(with("slack_factor=\"1\"", "reference_strain=\"0.02\" slack_length=\"12\""), kAttLine,
+                {"ligament 'ATT'", "both slack_length and reference_strain"});
+}
+
+TEST(ModelReaderErrors, ReferenceStrainAtOrBelowMinusOne) {
+    expectError(with("slack_factor=\"1\"", "reference_strain=\"-1\""), kAttLine,
+                {"ligament 'ATT'", "reference_strain must be > -1"});
+    expectError(with("slack_factor=\"1\"", "reference_strain=\"-2\""), kAttLine, {"reference_strain must be > -1"});
+}
+
+TEST(ModelReaderErrors, UnknownLaw) {
+    expectError(with("A=\"10\"", "law=\"hookean\" A=\"10\""), kAttLine,
+                {"ligament 'ATT'", "unknown law 'hookean'", "exponential"});
+}
+
+TEST(ModelReaderErrors, LawParameterMissing) {
+    expectError(with("A=\"13\" B=\"40\"", "B=\"40\""), kCfLine, {"ligament 'CF'", "needs A [N]"});
 }
 
 // --- Values ----------------------------------------------------------------

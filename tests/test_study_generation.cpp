@@ -103,7 +103,8 @@ TEST(Perturbation, EveryParameterWithinItsBounds) {
                     ASSERT_LE(std::max(d1, d2), geo);
                     max_geo = std::max({max_geo, d1, d2});
                 }
-                for (const auto& [x, x0] : {std::pair{b.A_N, a.A_N}, std::pair{b.B, a.B}}) {
+                for (const auto& [x, x0] : {std::pair{b.parameters.at("A"), a.parameters.at("A")},
+                                                  std::pair{b.parameters.at("B"), a.parameters.at("B")}}) {
                     ASSERT_LE(std::abs(x / x0 - 1), mat + 1e-15);
                     max_mat = std::max(max_mat, std::abs(x / x0 - 1));
                 }
@@ -155,12 +156,12 @@ TEST(Perturbation, SwitchingAKindOffLeavesTheOthersAlone) {
     const GeneratedCandidate no_geometry = generateCandidate(study, 2, 5);
     EXPECT_EQ(no_geometry.model.ligaments[0].origin.point_mm, study.base.ligaments[0].origin.point_mm);
     EXPECT_EQ(no_geometry.model.contacts[1].second.centre_mm, study.base.contacts[1].second.centre_mm);
-    EXPECT_EQ(no_geometry.model.ligaments[0].A_N, all.model.ligaments[0].A_N);
+    EXPECT_EQ(no_geometry.model.ligaments[0].parameters.at("A"), all.model.ligaments[0].parameters.at("A"));
     EXPECT_EQ(no_geometry.model.contacts[1].second.E_MPa, all.model.contacts[1].second.E_MPa);
     study.perturb_geometry = true;
     study.perturb_materials = false;
     const GeneratedCandidate no_materials = generateCandidate(study, 2, 5);
-    EXPECT_EQ(no_materials.model.ligaments[3].B, study.base.ligaments[3].B);
+    EXPECT_EQ(no_materials.model.ligaments[3].parameters.at("B"), study.base.ligaments[3].parameters.at("B"));
     EXPECT_EQ(no_materials.model.ligaments[3].origin.point_mm, all.model.ligaments[3].origin.point_mm);
     EXPECT_EQ(no_materials.slack_mm, all.slack_mm);
 }

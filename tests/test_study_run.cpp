@@ -284,7 +284,7 @@ TEST(StudyRecords, ReadBackExactly) {
         EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
         EXPECT_EQ(back.error_deg, r.error_deg);
         EXPECT_EQ(back.model.contacts[1].first.centre_mm, r.model.contacts[1].first.centre_mm);
-        EXPECT_EQ(back.model.ligaments[2].B, r.model.ligaments[2].B);
+        EXPECT_EQ(back.model.ligaments[2].parameters.at("B"), r.model.ligaments[2].parameters.at("B"));
         if (r.accepted) {
             EXPECT_EQ(r.approaches.size(), 5u);
             EXPECT_EQ(r.error_deg.size(), 5u);

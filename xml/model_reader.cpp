@@ -2,10 +2,14 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
 #include "description/input_error.h"
+#include "description/joint_types.h"
+#include "description/ligament_laws.h"
+#include "description/slack_length.h"
 #include "description/validate.h"
 #include "xml/xml_values.h"
 
@@ -84,12 +88,9 @@ private:
         xml::checkChildren(file_, e, {});
         Joint joint;
         const std::string type = xml::requiredString(file_, e, "type");
-        if (type == "planar")
-            joint.type = JointType::Planar;
-        else if (type == "free")
-            joint.type = JointType::Free;
-        else
-            xml::fail(file_, e, "unknown joint type '" + type + "' (expected 'planar' or 'free')");
+        const JointTypeSpec* spec = findJointType(type);
+        if (!spec) xml::fail(file_, e, "unknown joint type '" + type + "' (expected " + jointTypeNames() + ")");
+        joint.type = spec->type;
         joint.parent = xml::requiredString(file_, e, "parent");
         joint.child = xml::requiredString(file_, e, "child");
         joint.line = e.GetLineNum();
@@ -104,24 +105,52 @@ private:
         return ligaments;
     }
 
+    // The attributes of <ligament>: its name and law, the slack kinds, and the parameters of
+    // every law (a parameter of another law is then validateModel's clear message).
+    static const std::vector<std::string>& ligamentAttributes() {
+        static const std::vector<std::string> names = [] {
+            std::vector<std::string> n = {"name", "law"};
+            for (const ParameterSpec& p : slackSpec().parameters) n.push_back(p.name);
+            for (const KindSpec& law : ligamentLawSpecs())
+                for (const ParameterSpec& p : law.parameters)
+                    if (std::find(n.begin(), n.end(), p.name) == n.end()) n.push_back(p.name);
+            return n;
+        }();
+        return names;
+    }
+
+    static bool isLawParameter(const char* name) {
+        for (const KindSpec& law : ligamentLawSpecs())
+            if (law.find(name)) return true;
+        return false;
+    }
+
     Ligament readLigament(const XMLElement& e) const {
-        xml::checkAttributes(file_, e, {"name", "A", "B", "slack_factor", "slack_length"});
+        xml::checkAttributes(file_, e, ligamentAttributes());
         xml::checkChildren(file_, e, {"origin", "insertion"});
         Ligament l;
         l.name = xml::requiredString(file_, e, "name");
-        l.A_N = xml::requiredDouble(file_, e, "A");
-        l.B = xml::requiredDouble(file_, e, "B");
-        const bool factor = xml::hasAttribute(e, "slack_factor");
-        const bool length = xml::hasAttribute(e, "slack_length");
-        if (factor && length)
-            xml::fail(file_, e, "ligament '" + l.name + "' gives both slack_factor and slack_length (give one)");
-        if (length) {
-            l.slack_kind = SlackKind::Length;
-            l.slack_value = xml::requiredDouble(file_, e, "slack_length");
-        } else {
-            l.slack_kind = SlackKind::Factor;
-            l.slack_value = xml::optionalDouble(file_, e, "slack_factor", 1.0);
+        l.law = xml::optionalString(file_, e, "law", defaultLigamentLaw());
+        for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
+            if (isLawParameter(a->Name())) l.parameters.set(a->Name(), xml::requiredDouble(file_, e, a->Name()));
+        if (const KindSpec* law = findLigamentLaw(l.law))
+            for (const ParameterSpec& p : law->parameters)
+                if (!p.required() && !l.parameters.has(p.name)) l.parameters.set(p.name, p.default_value);
+
+        // At most one slack kind; none is a slack_factor of 1.
+        const std::vector<ParameterSpec>& kinds = slackSpec().parameters;
+        int given = -1;
+        for (int k = 0; k < static_cast<int>(kinds.size()); ++k) {
+            if (!xml::hasAttribute(e, kinds[k].name.c_str())) continue;
+            if (given >= 0)
+                xml::fail(file_, e,
+                          "ligament '" + l.name + "' gives both " + kinds[given].name + " and " + kinds[k].name +
+                              " (give at most one of slack_factor, slack_length, reference_strain)");
+            given = k;
         }
+        l.slack_kind = given < 0 ? SlackKind::Factor : static_cast<SlackKind>(given);
+        const ParameterSpec& slack = slackParameter(l.slack_kind);
+        l.slack_value = given < 0 ? slack.default_value : xml::requiredDouble(file_, e, slack.name.c_str());
         l.origin = readAttachment(xml::requiredChild(file_, e, "origin"));
         l.insertion = readAttachment(xml::requiredChild(file_, e, "insertion"));
         l.line = e.GetLineNum();

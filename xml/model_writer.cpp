@@ -8,6 +8,10 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "description/joint_types.h"
+#include "description/ligament_laws.h"
+#include "description/slack_length.h"
+
 namespace ankle {
 namespace {
 
@@ -93,7 +97,7 @@ std::string writeModelString(const ModelDescription& model) {
     p.CloseElement();
 
     p.OpenElement("joint");
-    p.PushAttribute("type", model.joint.type == JointType::Planar ? "planar" : "free");
+    put(p, "type", jointTypeSpec(model.joint.type).name);
     put(p, "parent", model.joint.parent);
     put(p, "child", model.joint.child);
     p.CloseElement();
@@ -102,9 +106,10 @@ std::string writeModelString(const ModelDescription& model) {
     for (const Ligament& l : model.ligaments) {
         p.OpenElement("ligament");
         put(p, "name", l.name);
-        put(p, "A", l.A_N);
-        put(p, "B", l.B);
-        put(p, l.slack_kind == SlackKind::Length ? "slack_length" : "slack_factor", l.slack_value);
+        // The default law is left implicit, so that today's files write back as they were.
+        if (l.law != defaultLigamentLaw()) put(p, "law", l.law);
+        for (const ParameterValue& v : l.parameters.all()) put(p, v.name.c_str(), v.value);
+        put(p, slackParameter(l.slack_kind).name.c_str(), l.slack_value);
         writeAttachment(p, "origin", l.origin);
         writeAttachment(p, "insertion", l.insertion);
         p.CloseElement();

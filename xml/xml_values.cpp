@@ -291,6 +291,18 @@ void checkAttributes(const std::string& file, const tinyxml2::XMLElement& elemen
     }
 }
 
+void checkAttributes(const std::string& file, const tinyxml2::XMLElement& element,
+                     const std::vector<std::string>& known) {
+    for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
+        bool found = false;
+        for (const std::string& k : known) found = found || k == a->Name();
+        if (found) continue;
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        fail(file, element, "unknown attribute '" + std::string(a->Name()) + "' on " + tag(element) + " (known: " + list + ")");
+    }
+}
+
 void checkChildren(const std::string& file, const tinyxml2::XMLElement& element, Names known) {
     for (const tinyxml2::XMLNode* n = element.FirstChild(); n; n = n->NextSibling()) {
         if (const tinyxml2::XMLElement* child = n->ToElement()) {
@@ -365,10 +377,6 @@ int requiredInt(const std::string& file, const tinyxml2::XMLElement& element, co
 int optionalInt(const std::string& file, const tinyxml2::XMLElement& element, const char* name, int fallback) {
     const char* v = rawValue(element, name);
     return v ? parseInt(file, element, name, v) : fallback;
-}
-
-bool requiredBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name) {
-    return parseBool(file, element, name, requiredRaw(file, element, name));
 }
 
 bool optionalBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name, bool fallback) {

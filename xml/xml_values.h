@@ -47,6 +47,9 @@ std::string tag(const tinyxml2::XMLElement& element);
 
 // Fails on an attribute whose name is not in `known`.
 void checkAttributes(const std::string& file, const tinyxml2::XMLElement& element, Names known);
+// The same, for names that come from a description's specs.
+void checkAttributes(const std::string& file, const tinyxml2::XMLElement& element,
+                     const std::vector<std::string>& known);
 
 // Fails on a child element whose name is not in `known`, and on non-blank text
 // inside `element` (comments are allowed anywhere).
@@ -85,7 +88,6 @@ int optionalInt(const std::string& file, const tinyxml2::XMLElement& element, co
 void checkFormatVersion(const std::string& file, const tinyxml2::XMLElement& root, int supported);
 
 // Exactly "true" or "false".
-bool requiredBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name);
 bool optionalBool(const std::string& file, const tinyxml2::XMLElement& element, const char* name, bool fallback);
 
 }  // namespace ankle::xml

@@ -2,6 +2,7 @@
 
 #include "app/study/candidate_random.h"
 #include "description/input_error.h"
+#include "description/ligament_laws.h"
 #include "description/validate.h"
 
 namespace ankle {
@@ -27,6 +28,14 @@ struct Perturber {
         const double d = run.geo_mod_mm * rng.uniformSymmetric();
         if (study.perturb_radii) radius_mm += d;
     }
+    // Every parameter the ligament's law declares perturbable, in the law's order.
+    void lawParameters(Ligament& l) {
+        const KindSpec* law = findLigamentLaw(l.law);
+        if (!law) return;  // validateModel refuses the base model first
+        for (const ParameterSpec& spec : law->parameters)
+            if (spec.perturbed)
+                if (double* v = l.parameters.find(spec.name)) material(*v);
+    }
     void sphere(Sphere& s) {
         coordinates(s.centre_mm);
         radius(s.radius_mm);
@@ -47,8 +56,7 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run_inde
     for (Ligament& l : c.model.ligaments) {
         p.coordinates(l.origin.point_mm);
         p.coordinates(l.insertion.point_mm);
-        p.material(l.A_N);
-        p.material(l.B);
+        p.lawParameters(l);
     }
     for (ContactPair& pair : c.model.contacts) {
         p.sphere(pair.first);

@@ -1,6 +1,8 @@
 #include "app/study/candidate_record_json.h"
 
 #include "app/common/json_writer.h"
+#include "description/joint_types.h"
+#include "description/ligament_laws.h"
 
 namespace ankle {
 namespace {
@@ -66,6 +68,27 @@ void readSphere(const JsonValue& v, Sphere& s) {
     s.E_MPa = v.at("E_MPa").asNumber();
 }
 
+// A law parameter's key in the records: its name with its unit ("A_N", "B").
+std::string parameterKey(const ParameterSpec& p) { return p.unit == "-" ? p.name : p.name + "_" + p.unit; }
+
+// The law's perturbable parameters: the ones a candidate can change.
+std::vector<const ParameterSpec*> recordedParameters(const Ligament& l) {
+    std::vector<const ParameterSpec*> out;
+    if (const KindSpec* law = findLigamentLaw(l.law))
+        for (const ParameterSpec& p : law->parameters)
+            if (p.perturbed) out.push_back(&p);
+    return out;
+}
+
+// The rest location's coordinates beyond theta, x and y that the joint type reports.
+template <class Record>  // CandidateRecord or const CandidateRecord
+auto& restCoordinate(Record& r, const std::string& name) {
+    if (name == "inversion_deg") return r.rest_inversion_deg;
+    if (name == "internal_rotation_deg") return r.rest_internal_rotation_deg;
+    if (name == "z_mm") return r.rest_z_mm;
+    throw JsonError("no rest coordinate '" + name + "'");
+}
+
 std::string optionalString(const JsonValue& v) { return v.isNull() ? std::string() : v.asString(); }
 
 void checkSize(size_t got, size_t expected, const char* what) {
@@ -94,7 +117,8 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         writePoint(w, l.origin.point_mm);
         w.key("insertion_mm");
         writePoint(w, l.insertion.point_mm);
-        w.field("A_N", l.A_N).field("B", l.B).field("slack_mm", r.slack_mm.at(i)).endObject();
+        for (const ParameterSpec* p : recordedParameters(l)) w.field(parameterKey(*p), l.parameters.at(p->name));
+        w.field("slack_mm", r.slack_mm.at(i)).endObject();
     }
     w.endArray();
     w.key("contacts").beginArray();
@@ -113,10 +137,8 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
     w.key("rest");
     if (solved_reference) {
         w.beginObject().field("theta_deg", r.rest_theta_deg).field("x_mm", r.rest_x_mm).field("y_mm", r.rest_y_mm);
-        if (study.base.joint.type == JointType::Free)
-            w.field("inversion_deg", r.rest_inversion_deg)
-                .field("internal_rotation_deg", r.rest_internal_rotation_deg)
-                .field("z_mm", r.rest_z_mm);
+        for (const std::string& name : jointTypeSpec(study.base.joint.type).extra_reported)
+            w.field(name, restCoordinate(r, name));
         w.endObject();
     } else {
         w.null();
@@ -185,8 +207,7 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         if (lv.at("name").asString() != l.name) throw JsonError("ligament '" + lv.at("name").asString() + "' is not '" + l.name + "'");
         l.origin.point_mm = readPoint(lv.at("origin_mm"));
         l.insertion.point_mm = readPoint(lv.at("insertion_mm"));
-        l.A_N = lv.at("A_N").asNumber();
-        l.B = lv.at("B").asNumber();
+        for (const ParameterSpec* p : recordedParameters(l)) l.parameters.set(p->name, lv.at(parameterKey(*p)).asNumber());
         l.slack_kind = SlackKind::Length;
         l.slack_value = lv.at("slack_mm").asNumber();
         r.slack_mm.push_back(l.slack_value);
@@ -204,11 +225,8 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         r.rest_theta_deg = rest.at("theta_deg").asNumber();
         r.rest_x_mm = rest.at("x_mm").asNumber();
         r.rest_y_mm = rest.at("y_mm").asNumber();
-        if (study.base.joint.type == JointType::Free) {
-            r.rest_inversion_deg = rest.at("inversion_deg").asNumber();
-            r.rest_internal_rotation_deg = rest.at("internal_rotation_deg").asNumber();
-            r.rest_z_mm = rest.at("z_mm").asNumber();
-        }
+        for (const std::string& name : jointTypeSpec(study.base.joint.type).extra_reported)
+            restCoordinate(r, name) = rest.at(name).asNumber();
     }
     r.rest_length_mm = v.at("rest_length_mm").asNumbers();
     r.prestrain = v.at("prestrain").asNumbers();

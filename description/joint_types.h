@@ -1,0 +1,33 @@
+// The one table of joint types: the name in the files, the Simbody mobilizer that
+// model/ankle_system.cpp builds for it, its coordinates, and the angles and coordinates the
+// results report beyond flexion, x and y.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "description/description.h"
+
+namespace ankle {
+
+struct JointTypeSpec {
+    JointType type;
+    std::string name;       // `<joint type="...">`
+    std::string mobilizer;  // the SimTK::MobilizedBody it is
+    std::string coordinates;
+    bool planar;            // drops z: the model is projected onto the sagittal plane
+    // The rest location's and the response's extra columns, after theta_deg, x_mm, y_mm.
+    std::vector<std::string> extra_reported;
+    std::string doc;
+};
+
+const std::vector<JointTypeSpec>& jointTypes();
+const JointTypeSpec& jointTypeSpec(JointType type);
+// nullptr when no joint type has that name.
+const JointTypeSpec* findJointType(const std::string& name);
+// "'planar' or 'free'", for messages.
+std::string jointTypeNames();
+// The markdown table of the joint types, as xml/README.md shows it.
+std::string jointTypesMarkdown();
+
+}  // namespace ankle

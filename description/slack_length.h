@@ -1,0 +1,14 @@
+// How a ligament's slack length is given: the attribute names and ranges of the three
+// kinds, and the length they give.
+#pragma once
+
+#include "description/parameter_spec.h"
+#include "description/description.h"
+
+namespace ankle {
+
+// The kinds as parameters, in SlackKind's order (one of them per ligament, or none).
+const KindSpec& slackSpec();
+const ParameterSpec& slackParameter(SlackKind kind);
+
+}  // namespace ankle
