@@ -8,6 +8,7 @@ add_library(ankle_description
   joint_types.cpp
   ligament_laws.cpp
   laws/exponential_law.cpp
+  laws/blankevoort_law.cpp
 )
 target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)

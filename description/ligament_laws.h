@@ -8,11 +8,12 @@
 #include <variant>
 #include <vector>
 
+#include "description/laws/blankevoort_law.h"
 #include "description/laws/exponential_law.h"
 
 namespace ankle {
 
-using LigamentLaw = std::variant<ExponentialLaw>;
+using LigamentLaw = std::variant<ExponentialLaw, BlankevoortLaw>;
 
 // The tag a ligament gets when its file names no law.
 inline const char* defaultLigamentLaw() { return "exponential"; }
