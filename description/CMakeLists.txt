@@ -2,3 +2,6 @@
 add_library(ankle_description validate.cpp parameter_spec.cpp)
 target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
+# The prestrain approach kinds (description/approaches/), one file each, and their registry.
+target_sources(ankle_description PRIVATE approach_kinds.cpp approaches/slack_factor_approach.cpp
+                                         approaches/reference_strain_approach.cpp approaches/random_approach.cpp)

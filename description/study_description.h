@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "description/description.h"
+#include "description/parameter_values.h"
 
 namespace ankle {
 
@@ -21,13 +22,33 @@ struct StudyRun {
     int line = 0;
 };
 
+// A per-ligament value of an approach: <strain ligament="ATF" value="0.03"/>.
+struct LigamentValue {
+    std::string ligament;
+    int ligament_index = -1;  // into the base model's ligaments; -1: no such ligament
+    double value = 0;
+    int line = 0;
+};
+
+// One <approach> of the study; description/approach_kinds.h has the kinds.
+struct ApproachDescription {
+    std::string name;
+    std::string kind;            // its kind's tag: slack_factor, reference_strain, random
+    std::string generator;       // the tag's value for a kind whose tag names a generator (random="eq2")
+    ParameterValues parameters;  // every parameter of the kind, defaults filled in
+    std::vector<LigamentValue> ligament_values;
+    int line = 0;
+};
+
 struct StudyDescription {
     std::string name;
     std::string source_file;
     std::string base_model_file;  // as written in the study file (resolved relative to it)
     ModelDescription base;
     std::vector<StudyRun> runs;
-    int random_approaches = 3;
+    // In the order they are solved and reported; read from <approaches>, or today's five
+    // (strain-free, 2% shortening, random #0..2) when the study has none.
+    std::vector<ApproachDescription> approaches;
     bool perturb_geometry = true;
     bool perturb_materials = true;
     bool perturb_radii = false;

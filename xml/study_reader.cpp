@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "description/approach_kinds.h"
 #include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/default_study.h"
@@ -22,7 +23,7 @@ using tinyxml2::XMLElement;
 
 constexpr int kFormatVersion = 1;
 constexpr std::uint64_t kMaxSeed = 1ULL << 53;
-constexpr int kMaxRandomApproaches = 100;  // a typo guard: each one is a full sweep per candidate
+constexpr int kMaxRandomApproaches = 100;  // the old form's typo guard, as random's count has
 
 // A relative base-model path is relative to the study file, so that a study and its
 // model can be moved together.
@@ -48,7 +49,9 @@ public:
         s.source_file = file_;
         readBaseModel(xml::requiredChild(file_, root, "base_model"), s);
         if (const XMLElement* p = xml::optionalChild(file_, root, "perturb")) readPerturb(*p, s);
+        s.approaches = classicApproaches(3, 0);  // the paper's, when the study names none
         if (const XMLElement* a = xml::optionalChild(file_, root, "approaches")) readApproaches(*a, s);
+        validateApproaches(s);
         readRuns(xml::requiredChild(file_, root, "runs"), s);
         return s;
     }
@@ -82,14 +85,89 @@ private:
         s.perturb_radii = xml::optionalBool(file_, e, "radii", s.perturb_radii);
     }
 
+    // The old form, <approaches random="N"/>, means today's approaches with N random ones.
     void readApproaches(const XMLElement& e, StudyDescription& s) const {
-        xml::checkAttributes(file_, e, {"random"});
-        xml::checkChildren(file_, e, {});
-        s.random_approaches = xml::optionalInt(file_, e, "random", s.random_approaches);
-        if (s.random_approaches < 0 || s.random_approaches > kMaxRandomApproaches)
-            xml::fail(file_, e, "the number of random approaches must lie in [0, " +
-                                    std::to_string(kMaxRandomApproaches) + "] (got " +
-                                    std::to_string(s.random_approaches) + ")");
+        const std::vector<const XMLElement*> declared = xml::children(e, "approach");
+        if (xml::hasAttribute(e, "random")) {
+            if (!declared.empty())
+                xml::fail(file_, e, "<approaches random=\"N\"> is the old form; declare the random approaches as "
+                                    "<approach name=\"random\" random=\"eq2\" count=\"N\"/> beside the others");
+            xml::checkAttributes(file_, e, {"random"});
+            xml::checkChildren(file_, e, {});
+            const int n = xml::optionalInt(file_, e, "random", 3);
+            if (n < 0 || n > kMaxRandomApproaches)
+                xml::fail(file_, e, "the number of random approaches must lie in [0, " +
+                                        std::to_string(kMaxRandomApproaches) + "] (got " + std::to_string(n) + ")");
+            s.approaches = classicApproaches(n, e.GetLineNum());
+            return;
+        }
+        xml::checkAttributes(file_, e, {});
+        xml::checkChildren(file_, e, {"approach"});
+        if (declared.empty())
+            xml::fail(file_, e, "<approaches> declares no <approach> (xml/README.md lists the kinds)");
+        s.approaches.clear();
+        for (const XMLElement* a : declared) s.approaches.push_back(readApproach(*a, s.base));
+    }
+
+    // Driven by the kinds' specs: the kind is the one kind whose tag is an attribute.
+    ApproachDescription readApproach(const XMLElement& e, const ModelDescription& base) const {
+        ApproachDescription a;
+        a.line = e.GetLineNum();
+        a.name = xml::requiredString(file_, e, "name");
+        const ApproachKind* kind = nullptr;
+        std::string tags;
+        for (const ApproachKind* k : approachKinds()) {
+            const std::string& tag = k->spec().tag;
+            tags += (tags.empty() ? "" : ", ") + tag;
+            if (!xml::hasAttribute(e, tag.c_str())) continue;
+            if (kind)
+                xml::fail(file_, e, "approach '" + a.name + "' has two kinds, " + kind->spec().tag + " and " + tag +
+                                        ": give exactly one");
+            kind = k;
+        }
+        if (!kind) xml::fail(file_, e, "approach '" + a.name + "' has no kind: give one of " + tags);
+        const KindSpec& spec = kind->spec();
+        a.kind = spec.tag;
+        checkApproachAttributes(e, *kind, a.name);
+        if (!kind->generators().empty()) a.generator = xml::requiredString(file_, e, spec.tag.c_str());
+        for (const ParameterSpec& p : spec.parameters)
+            a.parameters.set(p.name, p.required() ? xml::requiredDouble(file_, e, p.name.c_str())
+                                                  : xml::optionalDouble(file_, e, p.name.c_str(), p.default_value));
+        const ParameterSpec* per = kind->ligamentValue();
+        if (!per) {
+            xml::checkChildren(file_, e, {});
+            return a;
+        }
+        xml::checkChildren(file_, e, {per->name.c_str()});
+        for (const XMLElement* c : xml::children(e, per->name.c_str())) {
+            xml::checkAttributes(file_, *c, {"ligament", "value"});
+            xml::checkChildren(file_, *c, {});
+            LigamentValue v;
+            v.line = c->GetLineNum();
+            v.ligament = xml::requiredString(file_, *c, "ligament");
+            for (size_t i = 0; i < base.ligaments.size(); ++i)
+                if (base.ligaments[i].name == v.ligament) v.ligament_index = static_cast<int>(i);
+            v.value = xml::requiredDouble(file_, *c, "value");
+            a.ligament_values.push_back(v);
+        }
+        return a;
+    }
+
+    // name, the kind's tag and its parameters; another kind's parameter is named as such.
+    void checkApproachAttributes(const XMLElement& e, const ApproachKind& kind, const std::string& name) const {
+        const KindSpec& spec = kind.spec();
+        for (const tinyxml2::XMLAttribute* at = e.FirstAttribute(); at; at = at->Next()) {
+            const std::string n = at->Name();
+            if (n == "name" || n == spec.tag || spec.find(n)) continue;
+            for (const ApproachKind* other : approachKinds())
+                if (other->spec().find(n))
+                    xml::fail(file_, e, "approach '" + name + "': " + n + " belongs to a " + other->spec().tag +
+                                            " approach, not to a " + spec.tag + " one");
+            std::string known = "name, " + spec.tag;
+            for (const ParameterSpec& p : spec.parameters)
+                if (p.name != spec.tag) known += ", " + p.name;
+            xml::fail(file_, e, "unknown attribute '" + n + "' on <approach> (known for " + spec.tag + ": " + known + ")");
+        }
     }
 
     void readRuns(const XMLElement& e, StudyDescription& s) const {

@@ -5,7 +5,11 @@
 <ankle_study name="Table 1: prestrain approaches on the reference planar ankle" version="1">
   <base_model file="planar_ankle.xml"/>
   <perturb geometry="true" materials="true" radii="false"/>
-  <approaches random="3"/>
+  <approaches>
+    <approach name="strain-free" slack_factor="1"/>
+    <approach name="2% shortening" slack_factor="0.98"/>
+    <approach name="random" random="eq2" count="3"/>
+  </approaches>
   <runs>
     <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="500" seed="20240105"/>
     <run id="2" geo_mod="0.5" mat_mod="0.5" m="7" candidates="500" seed="20240105"/>

@@ -58,9 +58,7 @@ std::vector<std::string> approachList(const StudyDescription& study, const Study
         for (const ApproachError& e : r.error_deg) names.push_back(e.approach);
         return names;
     }
-    names = {"strain-free", "2% shortening"};  // the order of approachNames()
-    for (int k = 0; k < study.random_approaches; ++k) names.push_back("random #" + std::to_string(k));
-    return names;
+    return approachNames(study);
 }
 
 std::vector<std::string> ligamentList(const StudyDescription& study, const StudySummary& summary) {

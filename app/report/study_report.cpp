@@ -9,6 +9,7 @@
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
 #include "app/report/study_figures.h"
+#include "description/approach_kinds.h"
 
 namespace ankle {
 
@@ -31,8 +32,10 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
     if (study.perturb_geometry) perturbed.push_back("attachments and sphere centres (±geo_mod)");
     if (study.perturb_radii) perturbed.push_back("sphere radii");
     if (study.perturb_materials) perturbed.push_back("A, B and E (±mat_mod)");
-    md << "Perturbed: " << (perturbed.empty() ? "nothing" : numberList(perturbed)) << "; "
-       << study.random_approaches << " random approaches.\n\n";
+    md << "Perturbed: " << (perturbed.empty() ? "nothing" : numberList(perturbed)) << ".  \n";
+    std::vector<std::string> approaches;
+    for (const ApproachDescription& a : study.approaches) approaches.push_back(a.name + " (" + approachSummary(a) + ")");
+    md << "Approaches, as the study declares them: " << numberList(approaches) << ".\n\n";
     md << "The paper's values are those of A. Ciszkiewicz, *Analyzing ligament prestrain in a multibody model of "
           "an ankle joint with random sampling*, Acta of Bioengineering and Biomechanics (2024), Tables 1–3 and "
           "section 3.1. They are shown beside ours only for runs "

@@ -102,7 +102,7 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
 
     // The approaches, each from the lengths at the reference rest, in order; the first
     // failure rejects the candidate and the rest are not solved.
-    const std::vector<std::string> names = approachNames(study_.random_approaches);
+    const std::vector<std::string> names = approachNames(study_);
     const std::vector<std::vector<double>> slack = approachSlackLengths(study_, run, index, rec.rest_length_mm);
     t0 = Clock::now();
     for (size_t k = 0; k < names.size(); ++k) {

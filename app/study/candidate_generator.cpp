@@ -1,6 +1,7 @@
 #include "app/study/candidate_generator.h"
 
 #include "app/study/candidate_random.h"
+#include "description/approach_kinds.h"
 #include "description/input_error.h"
 #include "description/validate.h"
 
@@ -35,8 +36,6 @@ struct Perturber {
 };
 
 }  // namespace
-
-double slackFactorEq2(double m, double rand01) { return (100.0 + m / 2.0 - rand01 * m) / 100.0; }
 
 GeneratedCandidate generateCandidate(const StudyDescription& study, int run_index, int index) {
     const StudyRun& run = study.runs.at(run_index);
@@ -73,16 +72,11 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run_inde
 std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
                                                       const std::vector<double>& l0_mm) {
     const StudyRun& run = study.runs.at(run_index);
-    std::vector<std::vector<double>> out;
-    std::vector<double> s = l0_mm;
-    out.push_back(s);  // strain-free
-    for (size_t i = 0; i < s.size(); ++i) s[i] = 0.98 * l0_mm[i];
-    out.push_back(s);  // 2 % shortening
     CandidateRandom rng(run.seed, run_index, index, RandomStream::Approaches);
-    for (int k = 0; k < study.random_approaches; ++k) {
-        for (size_t i = 0; i < s.size(); ++i) s[i] = l0_mm[i] * slackFactorEq2(run.m, rng.uniform01());
-        out.push_back(s);
-    }
+    const std::function<double()> uniform01 = [&rng] { return rng.uniform01(); };
+    const ApproachInput in{l0_mm, run.m, uniform01};
+    std::vector<std::vector<double>> out;
+    for (const ApproachDescription& a : study.approaches) approachKind(a).slackLengths(a, in, out);
     return out;
 }
 

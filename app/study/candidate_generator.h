@@ -6,12 +6,11 @@
 #include <vector>
 
 #include "app/study/study_types.h"
+#include "description/slack_factor_eq2.h"
 
 namespace ankle {
 
-// Eq. (2) as a factor of the rest length: (100 + m/2 − rand·m)/100 for rand in [0, 1),
-// so the factor lies in (1 − m/200, 1 + m/200].
-double slackFactorEq2(double m, double rand01);
+// slackFactorEq2(m, rand01): Eq. (2) as a factor of the rest length.
 
 struct GeneratedCandidate {
     // The perturbed base model with the slack lengths of Eq. (2) (SlackKind::Length).
@@ -29,10 +28,10 @@ struct GeneratedCandidate {
 // ligament.
 GeneratedCandidate generateCandidate(const StudyDescription& study, int run, int index);
 
-// The slack lengths of each approach in approachNames() order, from the ligament lengths
-// l0 at the candidate's own rest location: strain-free (l0), 2 % shortening (0.98 l0),
-// then each random approach (Eq. (2) on l0 with the run's m, from the candidate's own
-// Approaches stream: approach k, ligament i takes draw k·ligaments + i).
+// The slack lengths of each approach variant in approachNames() order, from the ligament
+// lengths l0 at the candidate's own rest location, as each declared approach's kind sets
+// them. The approaches that draw share the candidate's own Approaches stream in declaration
+// order (today's three random approaches: approach k, ligament i takes draw k·ligaments + i).
 std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run, int index,
                                                       const std::vector<double>& l0_mm);
 

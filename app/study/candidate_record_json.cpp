@@ -137,7 +137,7 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.endObject();
     }
 
-    const std::vector<std::string> names = approachNames(study.random_approaches);
+    const std::vector<std::string> names = approachNames(study);
     w.key("approaches").beginArray();
     size_t solved = 0;
     for (size_t k = 0; k < r.approaches.size(); ++k) {
@@ -217,7 +217,7 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         r.reference_stats = readStats(ref.at("stats"));
     }
     const std::vector<JsonValue>& approaches = v.at("approaches").asArray();
-    const std::vector<std::string> names = approachNames(study.random_approaches);
+    const std::vector<std::string> names = approachNames(study);
     if (approaches.size() > names.size()) throw JsonError("more approaches than the study has");
     for (size_t k = 0; k < approaches.size(); ++k) {
         const JsonValue& a = approaches[k];

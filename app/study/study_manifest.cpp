@@ -35,10 +35,27 @@ bool sameRuns(const std::vector<StudyRun>& a, const std::vector<StudyRun>& b) {
     return true;
 }
 
+bool sameApproaches(const std::vector<ApproachDescription>& a, const std::vector<ApproachDescription>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const std::vector<ParameterValue>&pa = a[i].parameters.all(), &pb = b[i].parameters.all();
+        if (a[i].name != b[i].name || a[i].kind != b[i].kind || a[i].generator != b[i].generator ||
+            pa.size() != pb.size() || a[i].ligament_values.size() != b[i].ligament_values.size())
+            return false;
+        for (size_t k = 0; k < pa.size(); ++k)
+            if (pa[k].name != pb[k].name || pa[k].value != pb[k].value) return false;
+        for (size_t k = 0; k < a[i].ligament_values.size(); ++k)
+            if (a[i].ligament_values[k].ligament_index != b[i].ligament_values[k].ligament_index ||
+                a[i].ligament_values[k].value != b[i].ligament_values[k].value)
+                return false;
+    }
+    return true;
+}
+
 // Everything that decides the candidates; the base model compared in its written form.
 bool sameDescription(const StudyDescription& a, const StudyDescription& b) {
     return a.name == b.name && a.source_file == b.source_file && a.base_model_file == b.base_model_file &&
-           a.random_approaches == b.random_approaches && a.perturb_geometry == b.perturb_geometry &&
+           sameApproaches(a.approaches, b.approaches) && a.perturb_geometry == b.perturb_geometry &&
            a.perturb_materials == b.perturb_materials && a.perturb_radii == b.perturb_radii &&
            sameRuns(a.runs, b.runs) && writeModelString(a.base) == writeModelString(b.base) &&
            a.base.source_file == b.base.source_file;

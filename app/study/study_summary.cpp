@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "app/common/json_writer.h"
+#include "description/approach_kinds.h"
 
 namespace ankle {
 namespace {
@@ -25,7 +26,7 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
         return a->run != b->run ? a->run < b->run : a->index < b->index;
     });
 
-    const std::vector<std::string> approaches = approachNames(study.random_approaches);
+    const std::vector<std::string> approaches = approachNames(study);
     const size_t n_lig = study.base.ligaments.size();
     StudySummary out;
     for (size_t r = 0; r < study.runs.size(); ++r) {
@@ -79,7 +80,7 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
     w.field("study", study.name);
     w.field("study_file", study.source_file);
     w.field("base_model", study.base_model_file);
-    w.field("random_approaches", study.random_approaches);
+    w.field("random_approaches", randomApproachCount(study.approaches));
     w.key("perturb").beginObject()
         .field("geometry", study.perturb_geometry)
         .field("materials", study.perturb_materials)

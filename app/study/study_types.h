@@ -11,8 +11,9 @@
 
 namespace ankle {
 
-// The approaches' names, in the order of their curves and errors.
-std::vector<std::string> approachNames(int random_approaches);  // "strain-free", "2% shortening", "random #0", ...
+// The study's approaches' variant names, in the order of their curves and errors:
+// "strain-free", "2% shortening", "random #0", ... as the study declares them.
+std::vector<std::string> approachNames(const StudyDescription& study);
 
 // How one variant's sweep (its rest location and every load step) went in the solver.
 struct SolverStats {
