@@ -25,11 +25,7 @@ std::vector<std::string> approachVariantNames(const std::vector<ApproachDescript
 // How many of them are random (summary.json's `random_approaches`).
 int randomApproachCount(const std::vector<ApproachDescription>& approaches);
 
-// Today's approaches of the paper, what a study without <approaches> and the old form
-// <approaches random="N"/> mean: strain-free (slack_factor 1), 2% shortening
-// (slack_factor 0.98) and, when N > 0, "random" (eq2, count N). `line` is where they were
-// declared (0: nowhere).
-std::vector<ApproachDescription> classicApproaches(int random_count, int line);
+// classicApproaches(): in description/study_description.h.
 
 // Throws InputError(study.source_file, line, ...) unless the approaches are usable: at
 // least one; unique names and variant names, none of them "reference" or "geometry" (the

@@ -40,15 +40,21 @@ struct ApproachDescription {
     int line = 0;
 };
 
+// The paper's approaches, what a study without <approaches> and the old form
+// <approaches random="N"/> mean: strain-free (slack_factor 1), 2% shortening (slack_factor
+// 0.98) and, when N > 0, "random" (eq2, count N: "random #0" ...). `line` is where they
+// were declared (0: nowhere). Defined with the kinds, in description/approach_kinds.cpp.
+std::vector<ApproachDescription> classicApproaches(int random_count, int line);
+
 struct StudyDescription {
     std::string name;
     std::string source_file;
     std::string base_model_file;  // as written in the study file (resolved relative to it)
     ModelDescription base;
     std::vector<StudyRun> runs;
-    // In the order they are solved and reported; read from <approaches>, or today's five
+    // In the order they are solved and reported; read from <approaches>, or the paper's five
     // (strain-free, 2% shortening, random #0..2) when the study has none.
-    std::vector<ApproachDescription> approaches;
+    std::vector<ApproachDescription> approaches = classicApproaches(3, 0);
     bool perturb_geometry = true;
     bool perturb_materials = true;
     bool perturb_radii = false;

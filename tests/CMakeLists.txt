@@ -16,6 +16,11 @@ ankle_test(test_study_generation test_study_generation.cpp)
 ankle_test(test_error_metric test_error_metric.cpp)
 ankle_test(test_study_reader test_study_reader.cpp)
 ankle_test(test_study_run test_study_run.cpp)
+# Approaches declared in the study (issue 8): the registry, and each kind its own test.
+ankle_test(test_study_approaches test_study_approaches.cpp)
+ankle_test(test_slack_factor_approach approaches/test_slack_factor_approach.cpp)
+ankle_test(test_reference_strain_approach approaches/test_reference_strain_approach.cpp)
+ankle_test(test_random_approach approaches/test_random_approach.cpp)
 # Bad input and solver failures through the command line (issue 4): python3 scripts that
 # run the built program on tests/invalid/ and on a model that cannot be solved.
 find_package(Python3 COMPONENTS Interpreter)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "description/approach_kinds.h"
 #include "description/input_error.h"
 #include "xml/default_model.h"
 #include "xml/study_reader.h"
@@ -57,7 +58,10 @@ TEST(StudyReader, ReadsEveryField) {
     EXPECT_TRUE(s.perturb_geometry);
     EXPECT_FALSE(s.perturb_materials);
     EXPECT_TRUE(s.perturb_radii);
-    EXPECT_EQ(s.random_approaches, 2);
+    // The old form <approaches random="2"/>: the paper's approaches with two random ones.
+    EXPECT_EQ(approachVariantNames(s.approaches),
+              (std::vector<std::string>{"strain-free", "2% shortening", "random #0", "random #1"}));
+    EXPECT_EQ(s.approaches[2].line, 5);
     ASSERT_EQ(s.runs.size(), 2u);
     EXPECT_EQ(s.runs[1].id, "b");
     EXPECT_EQ(s.runs[1].geo_mod_mm, 1.5);
@@ -73,7 +77,8 @@ TEST(StudyReader, ReadsEveryField) {
 TEST(StudyReader, DefaultStudyIsTable1) {
     const StudyDescription s = readDefaultStudy();
     EXPECT_EQ(s.base.source_file, "planar_ankle.xml (embedded)");
-    EXPECT_EQ(s.random_approaches, 3);
+    EXPECT_EQ(approachVariantNames(s.approaches),
+              (std::vector<std::string>{"strain-free", "2% shortening", "random #0", "random #1", "random #2"}));
     EXPECT_TRUE(s.perturb_geometry);
     EXPECT_TRUE(s.perturb_materials);
     EXPECT_FALSE(s.perturb_radii);

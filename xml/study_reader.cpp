@@ -49,7 +49,6 @@ public:
         s.source_file = file_;
         readBaseModel(xml::requiredChild(file_, root, "base_model"), s);
         if (const XMLElement* p = xml::optionalChild(file_, root, "perturb")) readPerturb(*p, s);
-        s.approaches = classicApproaches(3, 0);  // the paper's, when the study names none
         if (const XMLElement* a = xml::optionalChild(file_, root, "approaches")) readApproaches(*a, s);
         validateApproaches(s);
         readRuns(xml::requiredChild(file_, root, "runs"), s);

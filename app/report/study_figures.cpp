@@ -239,7 +239,8 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
           << "set xrange [0.4:" << num(k_count + 0.6) << "]\nset yrange [0:*]\n"
           << "set ylabel 'error [deg per load step]'\nset key outside bottom center horizontal samplen 1\n"
           << "set offsets 0, 0, graph 0.04, 0\n"
-          << "set xtics nomirror (";
+          // More than the paper's five approaches would overlap their names: slant them.
+          << "set xtics nomirror " << (k_count > 5 ? "rotate by 25 right " : "") << "(";
         for (int k = 0; k < k_count; ++k) s << (k ? ", " : "") << gnuplotQuote(ticLabel(approaches[k])) << " " << k + 1;
         s << ")\nset grid noxtics ytics\n";
         for (std::size_t r = 0; r < rows.size(); ++r) {

@@ -16,7 +16,7 @@ int countOf(const ApproachDescription& a) { return static_cast<int>(a.parameters
 const KindSpec& RandomApproach::spec() const {
     static const KindSpec spec{
         "random",
-        "random slack lengths: the generator `eq2` is Eq. (2), l0 (100 + m/2 − u·m)/100 with the run's m",
+        "Random slack lengths: the generator `eq2` is Eq. (2), l0 (100 + m/2 − u·m)/100 with the run's m",
         {{"count", "-", 1, 1, 100, false, false, false, "how many random approaches, a whole number"}}};
     return spec;
 }

@@ -6,9 +6,9 @@ namespace ankle {
 const KindSpec& ReferenceStrainApproach::spec() const {
     static const KindSpec spec{
         "reference_strain",
-        "every ligament's slack length is its length at the candidate's rest location divided by 1 + its strain",
+        "Every ligament's slack length is its length at the candidate's rest location divided by 1 + its strain",
         {{"reference_strain", "-", kNoDefault, -1, kNoBound, true, false, false,
-          "the strain of every ligament that no <strain> child names (0.02: 2 % strain)"}}};
+          "the strain of every ligament that no `<strain>` child names (0.02: 2 % strain)"}}};
     return spec;
 }
 

@@ -5,7 +5,7 @@ namespace ankle {
 const KindSpec& SlackFactorApproach::spec() const {
     static const KindSpec spec{
         "slack_factor",
-        "every ligament's slack length is the factor times its length at the candidate's rest location",
+        "Every ligament's slack length is the factor times its length at the candidate's rest location",
         {{"slack_factor", "-", kNoDefault, 0, kNoBound, true, false, false,
           "the factor: 1 is strain-free, 0.98 the common 2 % shortening"}}};
     return spec;
