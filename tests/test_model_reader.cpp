@@ -548,6 +548,38 @@ TEST(ModelReaderErrors, LawParameterMissing) {
     expectError(with("A=\"13\" B=\"40\"", "B=\"40\""), kCfLine, {"ligament 'CF'", "needs A [N]"});
 }
 
+TEST(ModelReaderErrors, ParameterOfAnotherLaw) {
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"400\" A=\"10\""), kAttLine,
+                {"ligament 'ATT'", "A is a parameter of law 'exponential', not of 'blankevoort'",
+                 "stiffness, transition_strain"});
+    expectError(with("A=\"13\" B=\"40\"", "A=\"13\" B=\"40\" transition_strain=\"0.05\""), kCfLine,
+                {"ligament 'CF'", "transition_strain is a parameter of law 'blankevoort'"});
+}
+
+TEST(ModelReaderErrors, BlankevoortParameterMissingOrOutOfRange) {
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\""), kAttLine,
+                {"ligament 'ATT'", "needs stiffness [N]"});
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"-1\""), kAttLine,
+                {"stiffness [N] must be > 0"});
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"400\" transition_strain=\"0\""),
+                kAttLine, {"transition_strain must be > 0"});
+}
+
+TEST(ModelReader, BlankevoortLigamentsReadAndWriteBack) {
+    const ModelDescription m =
+        readModelString(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"400\""), "test.xml");
+    EXPECT_EQ(m.ligaments[0].law, "blankevoort");
+    EXPECT_EQ(m.ligaments[0].parameters.at("stiffness"), 400.0);
+    EXPECT_EQ(m.ligaments[0].parameters.at("transition_strain"), 0.06);  // the default
+    EXPECT_EQ(m.ligaments[1].law, "exponential");
+    const std::string written = writeModelString(m);
+    EXPECT_NE(written.find("law=\"blankevoort\""), std::string::npos);
+    const ModelDescription back = readModelString(written, "written.xml");
+    EXPECT_EQ(back.ligaments[0].law, "blankevoort");
+    EXPECT_EQ(back.ligaments[0].parameters.at("stiffness"), 400.0);
+    EXPECT_EQ(writeModelString(back), written);
+}
+
 // --- Values ----------------------------------------------------------------
 
 TEST(ModelReaderErrors, NonNumericValue) {

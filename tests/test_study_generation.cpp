@@ -149,6 +149,34 @@ TEST(Perturbation, DependsOnlyOnSeedRunAndIndex) {
     EXPECT_NE(generateCandidate(reseeded, 1, 17).slack_mm, a.slack_mm);
 }
 
+TEST(Perturbation, EachLawsPerturbedParametersAndNoOthers) {
+    StudyDescription study = defaultStudy();
+    for (int i = 3; i < 6; ++i) {
+        Ligament& l = study.base.ligaments[i];
+        l.law = "blankevoort";
+        l.parameters = ParameterValues{{"stiffness", 400.0}, {"transition_strain", 0.06}};
+    }
+    validateModel(study.base);
+    const double mat = study.runs[0].mat_mod_pct / 100;
+    for (int j = 0; j < 20; ++j) {
+        const GeneratedCandidate c = generateCandidate(study, 0, j);
+        for (int i = 0; i < 6; ++i) {
+            const Ligament& a = study.base.ligaments[i];
+            const Ligament& b = c.model.ligaments[i];
+            ASSERT_EQ(b.law, a.law);
+            ASSERT_EQ(b.parameters.all().size(), a.parameters.all().size());
+            const std::vector<std::string> perturbed =
+                i < 3 ? std::vector<std::string>{"A", "B"} : std::vector<std::string>{"stiffness"};
+            for (const std::string& name : perturbed) {
+                const double ratio = b.parameters.at(name) / a.parameters.at(name);
+                EXPECT_NE(ratio, 1.0) << name;
+                EXPECT_LE(std::abs(ratio - 1), mat + 1e-15) << name;
+            }
+            if (i >= 3) EXPECT_EQ(b.parameters.at("transition_strain"), 0.06);
+        }
+    }
+}
+
 TEST(Perturbation, SwitchingAKindOffLeavesTheOthersAlone) {
     StudyDescription study = defaultStudy();
     const GeneratedCandidate all = generateCandidate(study, 2, 5);

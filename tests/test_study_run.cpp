@@ -310,6 +310,23 @@ TEST(StudyRecords, FreeJointRecordsReadBack) {
     EXPECT_EQ(back.model.ligaments[0].origin.point_mm.z(), r.model.ligaments[0].origin.point_mm.z());
 }
 
+TEST(StudyRecords, BlankevoortRecordsKeepTheirLawsParameters) {
+    std::string xml = kStudyXml;
+    xml.replace(xml.find("planar_ankle.xml"), 16, "planar_ankle_blankevoort.xml");
+    const StudyDescription study = readStudyString(xml, std::string(ANKLE_SOURCE_DIR) + "/xml/smallb.xml");
+    ASSERT_EQ(study.base.ligaments[0].law, "blankevoort");
+    CandidateEvaluator evaluator(study);
+    const CandidateRecord r = evaluator.evaluate(0, 1);
+    const std::string line = recordJsonLine(study, r);
+    EXPECT_NE(line.find("\"stiffness_N\""), std::string::npos);
+    EXPECT_EQ(line.find("\"A_N\""), std::string::npos);
+    EXPECT_EQ(line.find("\"transition_strain\""), std::string::npos);  // not perturbed
+    const CandidateRecord back = recordFromJson(study, parseJson(line));
+    EXPECT_EQ(recordJsonLine(study, back), line);
+    EXPECT_EQ(back.model.ligaments[4].parameters.at("stiffness"), r.model.ligaments[4].parameters.at("stiffness"));
+    EXPECT_NE(r.model.ligaments[4].parameters.at("stiffness"), study.base.ligaments[4].parameters.at("stiffness"));
+}
+
 TEST(StudyRecords, ARejectedGeometryRecordsItsReason) {
     StudyDescription study = smallStudy();
     study.perturb_radii = true;  // ±1.5 mm on radii 22 and 21 swaps them now and then
