@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- invalid study: a negative slack factor -->
+<ankle_study name="corpus" version="1">
+  <base_model file="../../xml/planar_ankle.xml"/>
+  <perturb geometry="true" materials="true" radii="false"/>
+  <approaches>
+    <approach name="negative" slack_factor="-0.98"/>
+  </approaches>
+  <runs>
+    <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="2" seed="7"/>
+  </runs>
+</ankle_study>
