@@ -141,6 +141,14 @@ TEST(DeclaredApproaches, SlackLengthsFollowTheDeclarationsInOrder) {
               std::vector<std::vector<double>>(t.begin() + 2, t.end()));
 }
 
+TEST(DeclaredApproaches, AChangedApproachIsNotTheStudyOfItsText) {
+    // Resume and merge rebuild the study from its text: the approaches must be those of it.
+    StudyDescription study = readDefaultStudy();
+    study.approaches[1].parameters.set("slack_factor", 0.97);
+    TempDir tmp;
+    EXPECT_THROW(runInto(study, tmp.path, 1, false), std::invalid_argument);
+}
+
 // --- Bad declarations -------------------------------------------------------------
 
 // Line numbers below: line 1 is the declaration, <approaches> is line 4, its first child line 5.

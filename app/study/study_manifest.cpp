@@ -38,7 +38,8 @@ bool sameRuns(const std::vector<StudyRun>& a, const std::vector<StudyRun>& b) {
 bool sameApproaches(const std::vector<ApproachDescription>& a, const std::vector<ApproachDescription>& b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i) {
-        const std::vector<ParameterValue>&pa = a[i].parameters.all(), &pb = b[i].parameters.all();
+        const std::vector<ParameterValue>& pa = a[i].parameters.all();
+        const std::vector<ParameterValue>& pb = b[i].parameters.all();
         if (a[i].name != b[i].name || a[i].kind != b[i].kind || a[i].generator != b[i].generator ||
             pa.size() != pb.size() || a[i].ligament_values.size() != b[i].ligament_values.size())
             return false;
