@@ -34,7 +34,7 @@ CandidateRecord accepted(int run, int index, double prestrain0, double error_sca
     c.accepted = true;
     c.prestrain.assign(s.base.ligaments.size(), 0.01);
     c.prestrain[0] = prestrain0;
-    const size_t n_approaches = approachNames(s.random_approaches).size();
+    const size_t n_approaches = approachNames(s).size();
     for (size_t k = 0; k < n_approaches; ++k) c.error_deg.push_back(error_scale * (k + 1));
     return c;
 }
@@ -70,7 +70,7 @@ TEST(StudySummary, StatisticsFollowTheirDefinitions) {
     EXPECT_DOUBLE_EQ(x.prestrain[0].slack_share, 0.5);
     EXPECT_DOUBLE_EQ(x.prestrain[1].mean_pct, 1.0);
     EXPECT_DOUBLE_EQ(x.prestrain[1].slack_share, 0.0);
-    ASSERT_EQ(x.error_deg.size(), approachNames(study.random_approaches).size());
+    ASSERT_EQ(x.error_deg.size(), approachNames(study).size());
     for (size_t k = 0; k < x.error_deg.size(); ++k) {
         EXPECT_DOUBLE_EQ(x.error_deg[k].avg_deg, 2.0 * (k + 1));  // mean of 1(k+1) and 3(k+1)
         EXPECT_DOUBLE_EQ(x.error_deg[k].max_deg, 3.0 * (k + 1));
