@@ -26,6 +26,10 @@ target_sources(ankle_app PRIVATE
   study/candidate_record_json.cpp
   study/candidate_file.cpp
   study/study_summary.cpp
+  study/run_statistics.cpp
+  study/precision_study.cpp
+  study/sensitivity_analysis.cpp
+  sensitivity_command.cpp
   study/base_response.cpp
   study/study_plan.cpp
   study/study_manifest.cpp
@@ -42,6 +46,14 @@ target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11:
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)
+# The statistics of the study (issue 10): bootstrap intervals, the Wilcoxon signed-rank test,
+# Holm's adjustment, Sobol indices.
+target_sources(ankle_app PRIVATE
+  stats/bootstrap.cpp
+  stats/wilcoxon.cpp
+  stats/holm.cpp
+  stats/sobol.cpp
+)
 # The study report: report.md (its tables) and its figures, drawn with gnuplot.
 target_sources(ankle_app PRIVATE
   report/report_format.cpp
@@ -50,6 +62,9 @@ target_sources(ankle_app PRIVATE
   report/figure_style.cpp
   report/figure_writer.cpp
   report/study_figures.cpp
+  report/statistics_tables.cpp
+  report/statistics_figures.cpp
+  report/sensitivity_figure.cpp
   report/gnuplot.cpp
   report/study_report.cpp
 )

@@ -14,5 +14,6 @@ void addSolveCommand(CLI::App& app, CommandResult& result);
 void addStudyCommand(CLI::App& app, CommandResult& result);
 void addMergeCommand(CLI::App& app, CommandResult& result);
 void addBenchStudyCommand(CLI::App& app, CommandResult& result);
+void addSensitivityCommand(CLI::App& app, CommandResult& result);
 
 }  // namespace ankle

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     ankle::addStudyCommand(app, result);
     ankle::addMergeCommand(app, result);
     ankle::addBenchStudyCommand(app, result);
+    ankle::addSensitivityCommand(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/study/allocator_tuning.h"
+#include "app/study/precision_study.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_merge.h"
 #include "app/study/study_runner.h"
@@ -24,6 +25,8 @@ struct StudyArgs {
     std::string shard;  // empty: the whole study, or with --resume the share in DIR
     bool resume = false;
     bool quiet = false;
+    double precision_deg = 0;  // > 0: sample to this precision (--precision)
+    int max_models = kPrecisionDefaultMax;
 };
 
 int defaultThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -51,6 +54,20 @@ int runStudyCommand(const StudyArgs& a) {
                                                     : readDefaultStudy();
 
     keepHeapBetweenSolves();
+    if (a.precision_deg > 0) {
+        StudyDescription grown = study;
+        const PrecisionTarget target{a.precision_deg, a.max_models};
+        const PrecisionResult p = sampleToPrecision(grown, target, options.threads, !a.quiet);
+        writePrecisionStudy(grown, p, target, a.out);
+        for (std::size_t r = 0; r < p.runs.size(); ++r)
+            std::printf("run %s: %d candidates, %s (widest half-width %.4f deg; %s vs %s %s)\n",
+                        grown.runs[r].id.c_str(), p.runs[r].candidates,
+                        p.runs[r].converged ? "converged" : "stopped at --max-models", p.runs[r].worst_half_width_deg,
+                        p.runs[r].best.c_str(), p.runs[r].second.c_str(),
+                        p.runs[r].separated ? "separated" : "not separated");
+        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json\n", a.out.c_str());
+        return 0;
+    }
     if (!a.quiet)
             std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
                      study.source_file.c_str(), study.runs.size(), options.shard.str().c_str(), options.threads,
@@ -98,6 +115,25 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
         ->check(shard_format);
     cmd->add_flag("--resume", a->resume, "Continue the study in --out from its records");
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+    const CLI::Validator positive(
+        [](std::string& text) {
+            return std::stod(text) > 0 ? std::string() : "--precision must be > 0 degrees, not " + text;
+        },
+        "DEG > 0");
+    auto* precision =
+        cmd->add_option("--precision", a->precision_deg,
+                        "Sample each run in batches of " + std::to_string(kPrecisionBatch) +
+                            " until every approach's mean-error 95 % interval has this half-width [deg] and the best "
+                            "approach is separated from the second")
+            ->check(CLI::Number & positive)
+            ->excludes("--models")
+            ->excludes("--shard")
+            ->excludes("--resume");
+    cmd->add_option("--max-models", a->max_models, "With --precision: at most this many candidates per run")
+        ->check(CLI::Range(kPrecisionBatch, std::numeric_limits<int>::max())
+                    .description("at least one batch (" + std::to_string(kPrecisionBatch) + " candidates)"))
+        ->needs(precision)
+        ->capture_default_str();
     cmd->callback([a, &result] { result.exit_code = runStudyCommand(*a); });
 }
 

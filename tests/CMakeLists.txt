@@ -34,3 +34,8 @@ else()
 endif()
 ankle_test(test_free_joint test_free_joint.cpp)
 ankle_test(test_xml_input test_xml_input.cpp)
+# The statistics (issue 10): one concept a file in app/stats/, each tested here.
+ankle_test(test_bootstrap test_bootstrap.cpp)
+ankle_test(test_wilcoxon test_wilcoxon.cpp)
+ankle_test(test_holm test_holm.cpp)
+ankle_test(test_sobol test_sobol.cpp)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/report/paper_values.h"
+#include "app/report/statistics_tables.h"
 
 namespace ankle::report {
 namespace {
@@ -137,21 +138,27 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
     // Table 3.
     md << "## Table 3: error of the prestrain approaches [deg]\n\n"
        << "Each approach's error on a model is the mean over the load steps of |Δθ_approach − Δθ_reference|, each "
-          "Δθ from the variant's own rest location; *avg*/*max* are over the accepted models of the run.\n\n";
+          "Δθ from the variant's own rest location; *avg*/*max* are over the accepted models of the run; *95 % CI* is "
+          "the bootstrap percentile interval of our avg, *closest* the share of models on which the approach is the "
+          "closest of all (ties split).\n\n";
     md << "| id | |";
     for (const std::string& a : approaches) md << " " << cell(a) << " [deg] |";
     md << "\n|---|---|";
     for (std::size_t i = 0; i < approaches.size(); ++i) md << "---|";
     md << "\n";
     for (const RunRow& r : rows) {
-        for (int which = 0; which < 4; ++which) {
-            static const char* const kLabels[] = {"ours avg", "ours max", "paper avg", "paper max"};
+        for (int which = 0; which < 6; ++which) {
+            static const char* const kLabels[] = {"ours avg", "ours max", "paper avg", "paper max", "ours 95 % CI",
+                                                  "ours closest"};
             md << (which == 0 ? "| " + cell(r.id) + " | " : std::string("| | ")) << kLabels[which] << " |";
             for (const std::string& a : approaches) {
                 std::string v = kDash;
                 if (which < 2) {
                     const ApproachError* e = r.accepted > 0 ? findError(r, a) : nullptr;
                     if (e) v = fixed(which == 0 ? e->avg_deg : e->max_deg, 2);
+                } else if (which >= 4) {
+                    const ApproachError* e = r.accepted > 0 ? findError(r, a) : nullptr;
+                    if (e) v = which == 4 ? meanIntervalCell(*e) : bestShareCell(*e);
                 } else {
                     const int pa = paper::approachIndex(a);
                     if (r.paper >= 0 && pa >= 0)

@@ -8,6 +8,8 @@
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
+#include "app/report/statistics_figures.h"
+#include "app/report/statistics_tables.h"
 #include "app/report/study_figures.h"
 
 namespace ankle {
@@ -42,7 +44,8 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
           "m and geo_mod, which approach comes closest), not the numbers.\n\n";
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
-       << paperFindings(study, summary, rows) << rejectionsSection(sorted, rows);
+       << paperFindings(study, summary, rows) << comparisonTable(rows) << statisticalFindings(rows)
+       << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
 
     // Figures.
     md << "## Figures\n\n";
@@ -74,7 +77,8 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
 
     const std::vector<RunRow> rows = runRows(study, summary);
     const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
-    const std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
+    std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
+    for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;

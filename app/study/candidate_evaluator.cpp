@@ -38,9 +38,9 @@ AnkleSystem& CandidateEvaluator::systemFor(const ModelDescription& model) {
     return *system_;
 }
 
-CandidateRecord CandidateEvaluator::evaluate(int run, int index) {
+CandidateRecord CandidateEvaluator::timed(const std::function<CandidateRecord()>& evaluate) {
     const auto start = Clock::now();
-    CandidateRecord rec = evaluateUntimed(run, index);
+    CandidateRecord rec = evaluate();
     const double s = secondsSince(start);
     ++timings_.candidates;
     timings_.total_s += s;
@@ -51,16 +51,37 @@ CandidateRecord CandidateEvaluator::evaluate(int run, int index) {
     return rec;
 }
 
-CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
+CandidateRecord CandidateEvaluator::evaluate(int run, int index) {
+    return timed([&] {
+        const auto t0 = Clock::now();
+        GeneratedCandidate gen = generateCandidate(study_, run, index);
+        timings_.generate_s += secondsSince(t0);
+        return evaluateUntimed(run, index, std::move(gen), [&](const std::vector<double>& l0_mm) {
+            return approachSlackLengths(study_, run, index, l0_mm);
+        });
+    });
+}
+
+CandidateRecord CandidateEvaluator::evaluateInputs(int run, const CandidateInputs& inputs) {
+    return timed([&] {
+        const auto t0 = Clock::now();
+        GeneratedCandidate gen = generateCandidateFrom(study_, run, inputs.model_u);
+        timings_.generate_s += secondsSince(t0);
+        return evaluateUntimed(run, -1, std::move(gen), [&](const std::vector<double>& l0_mm) {
+            return approachSlackLengthsFrom(study_, run, inputs.approach_u, l0_mm);
+        });
+    });
+}
+
+CandidateRecord CandidateEvaluator::evaluateUntimed(
+    int run, int index, GeneratedCandidate gen,
+    const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack_of) {
     CandidateRecord rec;
     rec.run = run;
     rec.index = index;
 
-    auto t0 = Clock::now();
-    GeneratedCandidate gen = generateCandidate(study_, run, index);
     rec.model = std::move(gen.model);
     rec.slack_mm = std::move(gen.slack_mm);
-    timings_.generate_s += secondsSince(t0);
     if (!gen.invalid_reason.empty()) {
         rec.reject_reason = "invalid_geometry";
         rec.failed_variant = "geometry";
@@ -68,7 +89,7 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
         return rec;
     }
 
-    t0 = Clock::now();
+    auto t0 = Clock::now();
     AnkleSystem& system = systemFor(rec.model);
     timings_.setup_s += secondsSince(t0);
 
@@ -103,7 +124,7 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
     // The approaches, each from the lengths at the reference rest, in order; the first
     // failure rejects the candidate and the rest are not solved.
     const std::vector<std::string> names = approachNames(study_.random_approaches);
-    const std::vector<std::vector<double>> slack = approachSlackLengths(study_, run, index, rec.rest_length_mm);
+    const std::vector<std::vector<double>> slack = slack_of(rec.rest_length_mm);
     t0 = Clock::now();
     for (size_t k = 0; k < names.size(); ++k) {
         JointForces& forces = system.updForces();

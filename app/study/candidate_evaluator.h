@@ -4,8 +4,10 @@
 // more than a sweep).
 #pragma once
 
+#include <functional>
 #include <memory>
 
+#include "app/study/candidate_generator.h"
 #include "app/study/study_types.h"
 #include "model/ankle_system.h"
 
@@ -37,10 +39,16 @@ public:
     // Candidate `index` of run `run`; depends on nothing else (not on earlier calls).
     CandidateRecord evaluate(int run, int index);
 
+    // A model of run `run` made from given uniforms (the sensitivity analysis; index −1).
+    CandidateRecord evaluateInputs(int run, const CandidateInputs& inputs);
+
     const EvaluatorTimings& timings() const { return timings_; }
 
 private:
-    CandidateRecord evaluateUntimed(int run, int index);
+    CandidateRecord timed(const std::function<CandidateRecord()>& evaluate);
+    // `gen` generated; `slack(l0)` gives the approaches' slack lengths.
+    CandidateRecord evaluateUntimed(int run, int index, GeneratedCandidate gen,
+                                    const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack);
     AnkleSystem& systemFor(const ModelDescription& model);
 
     const StudyDescription& study_;

@@ -7,48 +7,83 @@
 namespace ankle {
 namespace {
 
+// Where a candidate's uniforms in [0, 1) come from: its own random stream, or given values
+// (sensitivity analysis). Each draw names its input group, for the sensitivity analysis.
+class UniformSource {
+public:
+    virtual ~UniformSource() = default;
+    virtual double next(const std::string& group) = 0;
+};
+
+class StreamSource : public UniformSource {
+public:
+    explicit StreamSource(CandidateRandom& rng) : rng_(rng) {}
+    double next(const std::string&) override { return rng_.uniform01(); }
+
+private:
+    CandidateRandom& rng_;
+};
+
+class GivenSource : public UniformSource {
+public:
+    explicit GivenSource(const std::vector<double>& u) : u_(u) {}
+    double next(const std::string&) override { return u_.at(next_++); }
+
+private:
+    const std::vector<double>& u_;
+    std::size_t next_ = 0;
+};
+
+// Records each draw's group (the values are irrelevant: 0.5, the unperturbed middle).
+class GroupRecorder : public UniformSource {
+public:
+    double next(const std::string& group) override {
+        groups.push_back(group);
+        return 0.5;
+    }
+    std::vector<std::string> groups;
+};
+
 // Applies a draw only where that kind of parameter is perturbed; the draw is taken anyway.
 struct Perturber {
-    CandidateRandom& rng;
+    UniformSource& rng;
     const StudyRun& run;
     const StudyDescription& study;
 
-    void coordinates(Eigen::Vector3d& point_mm) {
+    double symmetric(const std::string& group, bool perturbed) {
+        return 2.0 * rng.next(perturbed ? group : std::string()) - 1.0;
+    }
+    void coordinates(Eigen::Vector3d& point_mm, const std::string& group) {
         for (int k = 0; k < 3; ++k) {
-            const double d = run.geo_mod_mm * rng.uniformSymmetric();
+            const double d = run.geo_mod_mm * symmetric(group, study.perturb_geometry);
             if (study.perturb_geometry) point_mm[k] += d;
         }
     }
-    void material(double& value) {
-        const double f = 1.0 + run.mat_mod_pct / 100.0 * rng.uniformSymmetric();
+    void material(double& value, const std::string& group) {
+        const double f = 1.0 + run.mat_mod_pct / 100.0 * symmetric(group, study.perturb_materials);
         if (study.perturb_materials) value *= f;
     }
     void radius(double& radius_mm) {
-        const double d = run.geo_mod_mm * rng.uniformSymmetric();
+        const double d = run.geo_mod_mm * symmetric("contact radii", study.perturb_radii);
         if (study.perturb_radii) radius_mm += d;
     }
     void sphere(Sphere& s) {
-        coordinates(s.centre_mm);
+        coordinates(s.centre_mm, "contact centres");
         radius(s.radius_mm);
-        material(s.E_MPa);
+        material(s.E_MPa, "moduli");
     }
 };
 
-}  // namespace
-
-double slackFactorEq2(double m, double rand01) { return (100.0 + m / 2.0 - rand01 * m) / 100.0; }
-
-GeneratedCandidate generateCandidate(const StudyDescription& study, int run_index, int index) {
+GeneratedCandidate generateWith(const StudyDescription& study, int run_index, UniformSource& source) {
     const StudyRun& run = study.runs.at(run_index);
-    CandidateRandom rng(run.seed, run_index, index, RandomStream::Model);
     GeneratedCandidate c;
     c.model = study.base;
-    Perturber p{rng, run, study};
+    Perturber p{source, run, study};
     for (Ligament& l : c.model.ligaments) {
-        p.coordinates(l.origin.point_mm);
-        p.coordinates(l.insertion.point_mm);
-        p.material(l.A_N);
-        p.material(l.B);
+        p.coordinates(l.origin.point_mm, l.name + " attachments");
+        p.coordinates(l.insertion.point_mm, l.name + " attachments");
+        p.material(l.A_N, l.name + " material");
+        p.material(l.B, l.name + " material");
     }
     for (ContactPair& pair : c.model.contacts) {
         p.sphere(pair.first);
@@ -56,7 +91,7 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run_inde
     }
     for (Ligament& l : c.model.ligaments) {
         const double rest_mm = referenceLength(c.model, l);
-        const double slack_mm = rest_mm * slackFactorEq2(run.m, rng.uniform01());
+        const double slack_mm = rest_mm * slackFactorEq2(run.m, source.next(l.name + " slack factor"));
         l.slack_kind = SlackKind::Length;
         l.slack_value = slack_mm;
         c.rest_length_mm.push_back(rest_mm);
@@ -70,19 +105,59 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run_inde
     return c;
 }
 
-std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
-                                                      const std::vector<double>& l0_mm) {
+std::vector<std::vector<double>> approachSlackWith(const StudyDescription& study, int run_index, UniformSource& source,
+                                                   const std::vector<double>& l0_mm) {
     const StudyRun& run = study.runs.at(run_index);
     std::vector<std::vector<double>> out;
     std::vector<double> s = l0_mm;
     out.push_back(s);  // strain-free
     for (size_t i = 0; i < s.size(); ++i) s[i] = 0.98 * l0_mm[i];
     out.push_back(s);  // 2 % shortening
-    CandidateRandom rng(run.seed, run_index, index, RandomStream::Approaches);
     for (int k = 0; k < study.random_approaches; ++k) {
-        for (size_t i = 0; i < s.size(); ++i) s[i] = l0_mm[i] * slackFactorEq2(run.m, rng.uniform01());
+        for (size_t i = 0; i < s.size(); ++i)
+            s[i] = l0_mm[i] * slackFactorEq2(run.m, source.next("Eq. (2) of the approaches"));
         out.push_back(s);
     }
+    return out;
+}
+
+}  // namespace
+
+double slackFactorEq2(double m, double rand01) { return (100.0 + m / 2.0 - rand01 * m) / 100.0; }
+
+GeneratedCandidate generateCandidate(const StudyDescription& study, int run_index, int index) {
+    CandidateRandom rng(study.runs.at(run_index).seed, run_index, index, RandomStream::Model);
+    StreamSource source(rng);
+    return generateWith(study, run_index, source);
+}
+
+std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
+                                                      const std::vector<double>& l0_mm) {
+    CandidateRandom rng(study.runs.at(run_index).seed, run_index, index, RandomStream::Approaches);
+    StreamSource source(rng);
+    return approachSlackWith(study, run_index, source, l0_mm);
+}
+
+GeneratedCandidate generateCandidateFrom(const StudyDescription& study, int run, const std::vector<double>& model_u) {
+    GivenSource source(model_u);
+    return generateWith(study, run, source);
+}
+
+std::vector<std::vector<double>> approachSlackLengthsFrom(const StudyDescription& study, int run,
+                                                          const std::vector<double>& approach_u,
+                                                          const std::vector<double>& l0_mm) {
+    GivenSource source(approach_u);
+    return approachSlackWith(study, run, source, l0_mm);
+}
+
+InputGroups candidateInputGroups(const StudyDescription& study) {
+    InputGroups out;
+    GroupRecorder model;
+    generateWith(study, 0, model);
+    out.model = std::move(model.groups);
+    GroupRecorder approaches;
+    approachSlackWith(study, 0, approaches, std::vector<double>(study.base.ligaments.size(), 1.0));
+    out.approach = std::move(approaches.groups);
     return out;
 }
 

@@ -36,4 +36,24 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run, int
 std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run, int index,
                                                       const std::vector<double>& l0_mm);
 
+// The same two steps from given uniforms in [0, 1) instead of a candidate's streams, for the
+// global sensitivity analysis: `model_u` replaces the Model stream's draws and `approach_u`
+// the Approaches stream's, in the order above (so the uniforms of candidate j reproduce it).
+struct CandidateInputs {
+    std::vector<double> model_u, approach_u;
+};
+GeneratedCandidate generateCandidateFrom(const StudyDescription& study, int run, const std::vector<double>& model_u);
+std::vector<std::vector<double>> approachSlackLengthsFrom(const StudyDescription& study, int run,
+                                                          const std::vector<double>& approach_u,
+                                                          const std::vector<double>& l0_mm);
+
+// Each draw's input group, in draw order: "<ligament> attachments", "<ligament> material",
+// "contact centres", "contact radii", "moduli", "<ligament> slack factor", and for the
+// approaches "Eq. (2) of the approaches"; empty for a draw whose kind the study does not
+// perturb (it changes nothing).
+struct InputGroups {
+    std::vector<std::string> model, approach;
+};
+InputGroups candidateInputGroups(const StudyDescription& study);
+
 }  // namespace ankle

@@ -12,7 +12,14 @@ namespace ankle {
 
 EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vector<CandidateId>& todo, int threads,
                                  const ParallelCallbacks& callbacks) {
-    const size_t n = todo.size();
+    return evaluateTasksInOrder(
+        study, todo.size(), threads,
+        [&todo](CandidateEvaluator& evaluator, size_t k) { return evaluator.evaluate(todo[k].run, todo[k].index); },
+        callbacks);
+}
+
+EvaluatorTimings evaluateTasksInOrder(const StudyDescription& study, size_t n, int threads, const EvaluationTask& task,
+                                      const ParallelCallbacks& callbacks) {
     threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<size_t>(n, 1))));
 
     std::vector<std::unique_ptr<CandidateRecord>> slots(n);  // finished, not yet delivered
@@ -28,7 +35,7 @@ EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vecto
         CandidateEvaluator evaluator(study);
         try {
             for (size_t k; !stop && !cancelled() && (k = next++) < n;) {
-                auto record = std::make_unique<CandidateRecord>(evaluator.evaluate(todo[k].run, todo[k].index));
+                auto record = std::make_unique<CandidateRecord>(task(evaluator, k));
                 std::lock_guard<std::mutex> lock(mutex);
                 slots[k] = std::move(record);
                 ready.notify_all();

@@ -31,4 +31,10 @@ struct ParallelCallbacks {
 EvaluatorTimings evaluateInOrder(const StudyDescription& study, const std::vector<CandidateId>& todo, int threads,
                                  const ParallelCallbacks& callbacks);
 
+// The same for any `n` tasks: `task(evaluator, k)` computes task k's record on a worker with
+// its own evaluator (the sensitivity analysis evaluates models made from given inputs).
+using EvaluationTask = std::function<CandidateRecord(CandidateEvaluator& evaluator, size_t k)>;
+EvaluatorTimings evaluateTasksInOrder(const StudyDescription& study, size_t n, int threads, const EvaluationTask& task,
+                                      const ParallelCallbacks& callbacks);
+
 }  // namespace ankle

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "app/common/json_writer.h"
+#include "app/study/run_statistics.h"
 
 namespace ankle {
 namespace {
@@ -70,6 +71,7 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
         out.runs.push_back(std::move(s));
     }
     out.success_ratio = out.candidates > 0 ? static_cast<double>(out.accepted) / out.candidates : kNaN;
+    addPairedStatistics(study, sorted, out);
     return out;
 }
 
@@ -84,6 +86,15 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
         .field("geometry", study.perturb_geometry)
         .field("materials", study.perturb_materials)
         .field("radii", study.perturb_radii)
+        .endObject();
+    // How the intervals and tests of runs[].error_deg and runs[].comparisons were made.
+    w.key("statistics").beginObject()
+        .field("bootstrap_resamples", kBootstrapResamples)
+        .field("bootstrap_seed", "derived from each run's seed")
+        .field("interval", "95 % bootstrap percentile")
+        .field("test", "two-sided Wilcoxon signed-rank, zero differences dropped, exact for n <= 50, else normal "
+                       "approximation with tie correction")
+        .field("adjustment", "Holm over each run's pairs")
         .endObject();
     w.key("units").beginObject()
         .field("geo_mod", "mm").field("mat_mod", "%").field("prestrain", "%").field("error", "deg")
@@ -104,8 +115,17 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
         w.endObject();
         w.key("error_deg").beginObject();
         for (const ApproachError& e : s.error_deg)
-            w.key(e.approach).beginObject().field("avg", e.avg_deg).field("max", e.max_deg).endObject();
+            w.key(e.approach).beginObject().field("avg", e.avg_deg).field("max", e.max_deg)
+                .key("ci95").beginArray().value(e.ci95_lo_deg).value(e.ci95_hi_deg).endArray()
+                .field("best_share", e.best_share).endObject();
         w.endObject();
+        w.key("comparisons").beginArray();
+        for (const PairComparison& c : s.comparisons)
+            w.beginObject().field("a", c.a).field("b", c.b).field("n", c.n).field("mean_diff_deg", c.mean_diff_deg)
+                .key("ci95_deg").beginArray().value(c.ci95_lo_deg).value(c.ci95_hi_deg).endArray()
+                .field("wilcoxon_p", c.wilcoxon_p).field("holm_p", c.holm_p).field("a_better_share", c.a_better_share)
+                .endObject();
+        w.endArray();
         w.key("rejections").beginObject();
         for (const auto& [why, n] : s.rejections) w.field(why, n);
         w.endObject();

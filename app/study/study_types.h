@@ -69,6 +69,22 @@ struct ApproachError {
     std::string approach;
     double avg_deg = 0;  // mean over accepted candidates of the per-candidate error
     double max_deg = 0;
+    // Filled in by app/study/run_statistics.h: the bootstrap interval of avg_deg and the share
+    // of accepted candidates on which this approach is the closest of all (ties split evenly).
+    double ci95_lo_deg = 0, ci95_hi_deg = 0;
+    double best_share = 0;
+};
+
+// One pair of approaches compared on the same accepted candidates (app/study/run_statistics.h).
+struct PairComparison {
+    std::string a, b;
+    int n = 0;                   // accepted candidates
+    double mean_diff_deg = 0;    // mean of err_a − err_b
+    double ci95_lo_deg = 0, ci95_hi_deg = 0;
+    double wilcoxon_p = 0;       // two-sided signed-rank test of err_a − err_b
+    double holm_p = 0;           // Holm-adjusted over the run's pairs
+    double a_better_share = 0;   // share with err_a < err_b
+    double b_better_share = 0;   // share with err_b < err_a (for the report; not in summary.json)
 };
 
 struct RunSummary {
@@ -78,6 +94,7 @@ struct RunSummary {
     int accepted = 0;
     std::vector<LigamentPrestrain> prestrain;
     std::vector<ApproachError> error_deg;
+    std::vector<PairComparison> comparisons;  // every pair (a before b in error_deg's order)
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
 };
 

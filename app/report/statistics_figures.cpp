@@ -1,0 +1,192 @@
+#include "app/report/statistics_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "app/report/figure_style.h"
+
+namespace ankle::report {
+namespace {
+
+std::vector<std::string> namesOf(const RunRow& r) {
+    std::vector<std::string> out;
+    if (r.summary)
+        for (const ApproachError& e : r.summary->error_deg) out.push_back(e.approach);
+    return out;
+}
+
+// The approaches over all runs, first seen first (runs may in principle differ).
+std::vector<std::string> allNames(const std::vector<RunRow>& rows) {
+    std::vector<std::string> out;
+    for (const RunRow& r : rows)
+        for (const std::string& n : namesOf(r))
+            if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    return out;
+}
+
+std::string xtics(const std::vector<std::string>& labels, int first) {
+    std::ostringstream s;
+    s << "(";
+    for (std::size_t k = 0; k < labels.size(); ++k)
+        s << (k ? ", " : "") << gnuplotQuote(ticLabel(labels[k])) << " " << static_cast<int>(k) + first;
+    s << ")";
+    return s.str();
+}
+
+FigurePlan meanIntervalFigure(const std::vector<RunRow>& rows) {
+    FigurePlan plan;
+    plan.stem = "mean_error_intervals";
+    plan.title = "Each approach's mean error with its 95 % interval, per run";
+    plan.caption =
+        "Per run, each approach's mean error over the accepted models (Table 3's avg) with its 95 % bootstrap "
+        "percentile interval (10,000 resamples of the models).";
+    plan.width = 1000;
+    plan.height = 600;
+    const std::vector<std::string> names = allNames(rows);
+    plan.script = [rows, names, title = plan.title](FigureWriter& w) {
+        std::ostringstream s;
+        const int k_count = static_cast<int>(names.size());
+        const double width = 0.8 / std::max(1, k_count);
+        s << "set title " << gnuplotQuote(title) << "\nset ylabel 'mean error [deg per load step]'\n"
+          << "set xrange [0.4:" << num(rows.size() + 0.6) << "]\nset yrange [0:*]\nset grid ytics\n"
+          << "set key outside bottom center horizontal\nset pointsize 1.2\n";
+        std::vector<std::string> labels;
+        for (const RunRow& r : rows) labels.push_back(r.label());
+        s << "set xtics nomirror " << xtics(labels, 1) << "\n";
+        std::vector<std::string> files;
+        for (int k = 0; k < k_count; ++k) {
+            std::ostringstream d;
+            for (std::size_t r = 0; r < rows.size(); ++r) {
+                const ApproachError* e = findError(rows[r], names[k]);
+                if (!e || !std::isfinite(e->avg_deg)) continue;
+                d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg_deg) << ' ' << num(e->ci95_lo_deg)
+                  << ' ' << num(e->ci95_hi_deg) << '\n';
+            }
+            files.push_back(w.data(d.str()));
+        }
+        s << "plot ";
+        for (int k = 0; k < k_count; ++k)
+            s << (k ? ", \\\n     " : "") << gnuplotQuote(files[k]) << " using 1:2:3:4 with yerrorbars pt 7 lw 2 lc rgb '"
+              << colour(k) << "' title " << gnuplotQuote(names[k]);
+        if (k_count == 0) s << "NaN notitle";
+        s << "\n";
+        return s.str();
+    };
+    return plan;
+}
+
+FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
+    FigurePlan plan;
+    plan.stem = "win_rates";
+    plan.title = "Win rates: how often the row's approach is closer than the column's";
+    plan.caption =
+        "Per run, the share of accepted models on which the approach of the row has a smaller error than the "
+        "approach of the column (summary.json's a_better_share); a row and its column need not add up to 100 % "
+        "where errors tie.";
+    const int n = std::max<int>(1, static_cast<int>(rows.size()));
+    const int cols = std::min(n, 2), lines = (n + cols - 1) / cols;
+    plan.width = 620 * cols + 40;
+    plan.height = 560 * lines + 60;
+    plan.script = [rows, lines, cols, title = plan.title](FigureWriter& w) {
+        std::ostringstream s;
+        s << "set multiplot layout " << lines << "," << cols << " title " << gnuplotQuote(title) << " font ',13'\n"
+          << "set cbrange [0:100]\nset cblabel 'row closer [%]'\nset palette defined (0 '#2166ac', 50 '#f7f7f7', "
+             "100 '#b2182b')\nset size ratio -1\nunset key\nset tics nomirror\n";
+        for (const RunRow& r : rows) {
+            const std::vector<std::string> names = namesOf(r);
+            const int k = static_cast<int>(names.size());
+            std::vector<std::vector<double>> m(k, std::vector<double>(k, NAN));
+            if (r.summary)
+                for (const PairComparison& c : r.summary->comparisons) {
+                    const auto ia = std::find(names.begin(), names.end(), c.a) - names.begin();
+                    const auto ib = std::find(names.begin(), names.end(), c.b) - names.begin();
+                    if (ia >= k || ib >= k) continue;
+                    m[ia][ib] = 100 * c.a_better_share;
+                    m[ib][ia] = 100 * c.b_better_share;
+                }
+            std::ostringstream d;
+            for (int i = 0; i < k; ++i)
+                for (int j = 0; j < k; ++j) d << j << ' ' << i << ' ' << num(m[i][j]) << '\n';
+            s << "set title " << gnuplotQuote(r.label() + ": " + r.params()) << "\n"
+              << "set xrange [-0.5:" << num(k - 0.5) << "]\nset yrange [" << num(k - 0.5) << ":-0.5]\n"
+              << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
+            if (k < 2) {
+                s << "set label 1 'nothing to compare' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+                continue;
+            }
+            const std::string f = gnuplotQuote(w.data(d.str()));
+            s << "plot " << f << " using 1:2:3 with image, " << f
+              << " using 1:2:($3 == $3 ? sprintf('%.0f', $3) : '') with labels font ',11'\n";
+        }
+        s << "unset multiplot\n";
+        return s.str();
+    };
+    return plan;
+}
+
+FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<const CandidateRecord*>& sorted) {
+    FigurePlan plan;
+    plan.stem = "convergence";
+    plan.title = "Convergence: running mean errors with their 95 % intervals";
+    plan.caption =
+        "Per run, each approach's mean error over the first n accepted models (in candidate order) against n, with "
+        "the normal-theory 95 % interval mean ± 1.96 s/√n as a band (the final intervals of Table 3 are the "
+        "bootstrap ones; at these n the two agree closely).";
+    const int n = std::max<int>(1, static_cast<int>(rows.size()));
+    const int cols = std::min(n, 2), lines = (n + cols - 1) / cols;
+    plan.width = 760 * cols + 40;
+    plan.height = 480 * lines + 60;
+    plan.script = [rows, lines, cols, title = plan.title, &sorted](FigureWriter& w) {
+        std::ostringstream s;
+        s << "set multiplot layout " << lines << "," << cols << " title " << gnuplotQuote(title) << " font ',13'\n"
+          << "set xlabel 'accepted models n'\nset ylabel 'mean error [deg per load step]'\nset grid\n"
+          << "set key outside bottom center horizontal samplen 2\nset style fill transparent solid 0.2 noborder\n";
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            const std::vector<std::string> names = namesOf(rows[r]);
+            s << "set title " << gnuplotQuote(rows[r].label() + ": " + rows[r].params()) << "\n";
+            std::vector<std::string> files;
+            for (std::size_t k = 0; k < names.size(); ++k) {
+                std::ostringstream d;
+                double sum = 0, sum2 = 0;
+                int count = 0;
+                for (const CandidateRecord* c : acceptedOf(sorted, {static_cast<int>(r)})) {
+                    if (c->error_deg.size() <= k) continue;
+                    const double e = c->error_deg[k];
+                    sum += e;
+                    sum2 += e * e;
+                    ++count;
+                    const double mean = sum / count;
+                    const double var = count > 1 ? std::max(0.0, (sum2 - count * mean * mean) / (count - 1)) : 0.0;
+                    const double half = count > 1 ? 1.96 * std::sqrt(var / count) : 0.0;
+                    d << count << ' ' << num(mean) << ' ' << num(mean - half) << ' ' << num(mean + half) << '\n';
+                }
+                files.push_back(count > 0 ? w.data(d.str()) : "");
+            }
+            s << "plot ";
+            bool first = true;
+            for (std::size_t k = 0; k < names.size(); ++k) {
+                if (files[k].empty()) continue;
+                const std::string f = gnuplotQuote(files[k]);
+                s << (first ? "" : ", \\\n     ") << f << " using 1:3:4 with filledcurves lc rgb '"
+                  << colour(static_cast<int>(k)) << "' notitle, \\\n     " << f << " using 1:2 with lines lw 2 lc rgb '"
+                  << colour(static_cast<int>(k)) << "' title " << gnuplotQuote(names[k]);
+                first = false;
+            }
+            if (first) s << "NaN notitle";
+            s << "\n";
+        }
+        s << "unset multiplot\n";
+        return s.str();
+    };
+    return plan;
+}
+
+}  // namespace
+
+std::vector<FigurePlan> statisticsFigurePlans(const std::vector<RunRow>& rows,
+                                              const std::vector<const CandidateRecord*>& sorted) {
+    return {meanIntervalFigure(rows), winRateFigure(rows), convergenceFigure(rows, sorted)};
+}
+
+}  // namespace ankle::report

@@ -1,0 +1,47 @@
+#include "app/stats/bootstrap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace ankle::stats {
+
+Interval percentileInterval(std::vector<double> values, double level) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    if (values.empty()) return {kNaN, kNaN};
+    std::sort(values.begin(), values.end());
+    auto quantile = [&](double q) {
+        const double h = q * static_cast<double>(values.size() - 1);
+        const std::size_t i = static_cast<std::size_t>(std::floor(h));
+        if (i + 1 >= values.size()) return values.back();
+        return values[i] + (h - static_cast<double>(i)) * (values[i + 1] - values[i]);
+    };
+    const double tail = (1.0 - level) / 2.0;
+    return {quantile(tail), quantile(1.0 - tail)};
+}
+
+std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<double>>& columns, int resamples,
+                                                std::uint64_t seed) {
+    const std::size_t k = columns.size();
+    std::vector<std::vector<double>> out(k, std::vector<double>(static_cast<std::size_t>(std::max(resamples, 0))));
+    if (k == 0 || columns[0].empty()) return out;
+    const std::size_t n = columns[0].size();
+    // Row-major copy, so one drawn row touches one cache line for every column.
+    std::vector<double> rows(n * k);
+    for (std::size_t c = 0; c < k; ++c)
+        for (std::size_t i = 0; i < n; ++i) rows[i * k + c] = columns[c].at(i);
+    std::mt19937_64 rng(seed);
+    std::vector<double> sum(k);
+    for (int b = 0; b < resamples; ++b) {
+        std::fill(sum.begin(), sum.end(), 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double* row = &rows[boundedIndex(rng(), n) * k];
+            for (std::size_t c = 0; c < k; ++c) sum[c] += row[c];
+        }
+        for (std::size_t c = 0; c < k; ++c) out[c][b] = sum[c] / static_cast<double>(n);
+    }
+    return out;
+}
+
+}  // namespace ankle::stats

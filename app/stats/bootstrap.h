@@ -1,0 +1,34 @@
+// Bootstrap percentile intervals of means, resampling the rows of paired data together.
+//
+// The resamples come from std::mt19937_64 (whose sequence the C++ standard fixes) seeded by
+// the caller, and a row index from the high bits of a 64×64-bit product (not from
+// std::uniform_int_distribution, whose algorithm the standard leaves open): the same seed
+// gives the same intervals, bit for bit, with any standard library and thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace ankle::stats {
+
+struct Interval {
+    double lo = 0, hi = 0;
+};
+
+// The level-percentile interval of `values` (e.g. level 0.95: the 2.5 % and 97.5 % points),
+// with linear interpolation between order statistics (R's type 7). NaN for no values.
+Interval percentileInterval(std::vector<double> values, double level = 0.95);
+
+// The means of the columns over `resamples` bootstrap resamples of the rows: `columns[k][i]`
+// is column k of row i (every column the same length n ≥ 1); a resample draws n rows with
+// replacement and the same rows serve every column, so differences of two columns' means
+// are the resampled means of the paired differences. Returns sums[k][b] / n, column-major.
+std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<double>>& columns, int resamples,
+                                                std::uint64_t seed);
+
+// A row index in [0, n) from 64 random bits (Lemire's multiply-shift, bias below n / 2^64).
+inline std::size_t boundedIndex(std::uint64_t bits, std::size_t n) {
+    return static_cast<std::size_t>((static_cast<unsigned __int128>(bits) * n) >> 64);
+}
+
+}  // namespace ankle::stats

@@ -1,0 +1,51 @@
+// Sample size by precision (`ankle study --precision D`): each run grows in deterministic
+// batches of candidates (indices 0, 1, … as always, so a candidate still depends only on
+// (seed, run, index)) until every approach's mean-error interval has half-width ≤ D and the
+// approach with the lowest mean is separated from the second lowest (the interval of their
+// mean difference excludes 0), or until the run reaches the maximum.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/study/run_statistics.h"
+#include "app/study/study_types.h"
+
+namespace ankle {
+
+constexpr int kPrecisionBatch = 100;          // candidates a run grows by between checks
+constexpr int kPrecisionDefaultMax = 20000;   // per run, when --max-models is not given
+
+struct PrecisionTarget {
+    double half_width_deg = 0.05;
+    int max_models = kPrecisionDefaultMax;  // per run, ≥ kPrecisionBatch
+};
+
+// One run's state after a check.
+struct RunPrecision {
+    int candidates = 0;
+    double worst_half_width_deg = 0;  // the widest of the approaches' mean intervals, / 2
+    std::string best, second;         // lowest and second-lowest mean
+    bool separated = false;           // their comparison interval excludes 0
+    bool converged = false;
+};
+
+// The check on one run's statistics.
+RunPrecision precisionOf(const RunStatistics& stats, double half_width_deg, int candidates);
+
+struct PrecisionResult {
+    std::vector<CandidateRecord> records;  // in (run, index) order
+    std::vector<RunPrecision> runs;
+};
+
+// Samples `study` to the target on `threads` workers, in memory; on return every run's
+// candidate count is the number it took. Progress (one line per batch) on stderr if asked.
+PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget& target, int threads, bool progress);
+
+// Writes the records, summary.json and report.md into `dir` (taking its lock; a stale
+// study.json is removed, since the counts come from the rule and not from the description,
+// so such a directory is not resumed).
+void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
+                         const std::string& dir);
+
+}  // namespace ankle
