@@ -107,7 +107,10 @@ FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
                 }
             std::ostringstream d;
             for (int i = 0; i < k; ++i)
-                for (int j = 0; j < k; ++j) d << j << ' ' << i << ' ' << num(m[i][j]) << '\n';
+                for (int j = 0; j < k; ++j)  // the diagonal neutral and unlabelled (a NaN breaks the image grid)
+                    d << j << ' ' << i << ' ' << num(i == j || !std::isfinite(m[i][j]) ? 50.0 : m[i][j]) << ' '
+                      << (i == j || !std::isfinite(m[i][j]) ? std::string("\"\"") : "\"" + fixed(m[i][j], 0) + "\"")
+                      << '\n';
             s << "set title " << gnuplotQuote(r.label() + ": " + r.params()) << "\n"
               << "set xrange [-0.5:" << num(k - 0.5) << "]\nset yrange [" << num(k - 0.5) << ":-0.5]\n"
               << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
@@ -117,7 +120,7 @@ FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
             }
             const std::string f = gnuplotQuote(w.data(d.str()));
             s << "plot " << f << " using 1:2:3 with image, " << f
-              << " using 1:2:($3 == $3 ? sprintf('%.0f', $3) : '') with labels font ',11'\n";
+              << " using 1:2:4 with labels font ',11'\n";
         }
         s << "unset multiplot\n";
         return s.str();
@@ -141,7 +144,8 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
         std::ostringstream s;
         s << "set multiplot layout " << lines << "," << cols << " title " << gnuplotQuote(title) << " font ',13'\n"
           << "set xlabel 'accepted models n'\nset ylabel 'mean error [deg per load step]'\nset grid\n"
-          << "set key outside bottom center horizontal samplen 2\nset style fill transparent solid 0.2 noborder\n";
+          << "set key outside bottom center horizontal samplen 2\nset style fill transparent solid 0.2 noborder\n"
+          << "set yrange [0:*]\n";
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const std::vector<std::string> names = namesOf(rows[r]);
             s << "set title " << gnuplotQuote(rows[r].label() + ": " + rows[r].params()) << "\n";
@@ -150,7 +154,10 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
                 std::ostringstream d;
                 double sum = 0, sum2 = 0;
                 int count = 0;
-                for (const CandidateRecord* c : acceptedOf(sorted, {static_cast<int>(r)})) {
+                const std::vector<const CandidateRecord*> models = acceptedOf(sorted, {static_cast<int>(r)});
+                // About 200 points a curve: the figure's look, at a fraction of gnuplot's time.
+                const int step = std::max<int>(1, static_cast<int>(models.size()) / 200);
+                for (const CandidateRecord* c : models) {
                     if (c->error_deg.size() <= k) continue;
                     const double e = c->error_deg[k];
                     sum += e;
@@ -159,7 +166,8 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
                     const double mean = sum / count;
                     const double var = count > 1 ? std::max(0.0, (sum2 - count * mean * mean) / (count - 1)) : 0.0;
                     const double half = count > 1 ? 1.96 * std::sqrt(var / count) : 0.0;
-                    d << count << ' ' << num(mean) << ' ' << num(mean - half) << ' ' << num(mean + half) << '\n';
+                    if (count % step == 0 || count == static_cast<int>(models.size()))
+                        d << count << ' ' << num(mean) << ' ' << num(mean - half) << ' ' << num(mean + half) << '\n';
                 }
                 files.push_back(count > 0 ? w.data(d.str()) : "");
             }

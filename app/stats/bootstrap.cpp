@@ -3,19 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
 namespace ankle::stats {
 
 Interval percentileInterval(std::vector<double> values, double level) {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     if (values.empty()) return {kNaN, kNaN};
-    std::sort(values.begin(), values.end());
+    // Two order statistics per quantile by selection (linear time), not a full sort.
     auto quantile = [&](double q) {
         const double h = q * static_cast<double>(values.size() - 1);
         const std::size_t i = static_cast<std::size_t>(std::floor(h));
-        if (i + 1 >= values.size()) return values.back();
-        return values[i] + (h - static_cast<double>(i)) * (values[i + 1] - values[i]);
+        std::nth_element(values.begin(), values.begin() + i, values.end());
+        const double low = values[i];
+        if (i + 1 >= values.size()) return low;
+        const double high = *std::min_element(values.begin() + i + 1, values.end());
+        return low + (h - static_cast<double>(i)) * (high - low);
     };
     const double tail = (1.0 - level) / 2.0;
     return {quantile(tail), quantile(1.0 - tail)};
@@ -31,7 +33,7 @@ std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<do
     std::vector<double> rows(n * k);
     for (std::size_t c = 0; c < k; ++c)
         for (std::size_t i = 0; i < n; ++i) rows[i * k + c] = columns[c].at(i);
-    std::mt19937_64 rng(seed);
+    SplitMix64 rng(seed);
     std::vector<double> sum(k);
     for (int b = 0; b < resamples; ++b) {
         std::fill(sum.begin(), sum.end(), 0.0);

@@ -1,6 +1,5 @@
 #include "app/stats/sobol.h"
 
-#include <random>
 
 namespace ankle::stats {
 namespace {
@@ -67,7 +66,7 @@ SobolIndices jansenIndices(const std::vector<double>& f_a, const std::vector<dou
     out.mean = point.mean;
     const std::size_t k = f_ab.size();
     std::vector<std::vector<double>> boot_first(k), boot_total(k);
-    std::mt19937_64 rng(seed);
+    SplitMix64 rng(seed);
     std::vector<std::size_t> rows(n);
     for (int b = 0; b < resamples && n > 0; ++b) {
         for (std::size_t& r : rows) r = boundedIndex(rng(), n);

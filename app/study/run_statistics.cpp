@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "app/stats/bootstrap.h"
@@ -105,12 +106,25 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
 
 void addPairedStatistics(const StudyDescription& study, const std::vector<const CandidateRecord*>& sorted,
                          StudySummary& summary) {
+    // The runs on threads of their own: each run's numbers depend only on its records and
+    // seed, so the bytes do not depend on the threads.
+    std::vector<std::future<RunStatistics>> pending;
+    for (std::size_t r = 0; r < summary.runs.size(); ++r) {
+        std::vector<std::string> names;
+        for (const ApproachError& e : summary.runs[r].error_deg) names.push_back(e.approach);
+        pending.push_back(std::async(std::launch::async, [&sorted, names, r, seed = study.runs.at(r).seed] {
+            return pairedStatistics(names, acceptedErrors(sorted, static_cast<int>(r), names.size()),
+                                    bootstrapSeed(seed));
+        }));
+    }
     for (std::size_t r = 0; r < summary.runs.size(); ++r) {
         RunSummary& s = summary.runs[r];
-        std::vector<std::string> names;
-        for (const ApproachError& e : s.error_deg) names.push_back(e.approach);
-        const RunStatistics st = pairedStatistics(names, acceptedErrors(sorted, static_cast<int>(r), names.size()),
-                                                  bootstrapSeed(study.runs.at(r).seed));
+        const std::vector<std::string> names = [&] {
+            std::vector<std::string> n;
+            for (const ApproachError& e : s.error_deg) n.push_back(e.approach);
+            return n;
+        }();
+        const RunStatistics st = pending[r].get();
         for (std::size_t k = 0; k < names.size(); ++k) {
             s.error_deg[k].ci95_lo_deg = st.approaches[k].ci95_lo_deg;
             s.error_deg[k].ci95_hi_deg = st.approaches[k].ci95_hi_deg;
