@@ -117,7 +117,7 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     const CLI::Validator positive(
         [](std::string& text) {
-            return std::stod(text) > 0 ? std::string() : "--precision must be > 0 degrees, not " + text;
+            return std::stod(text) > 0 ? std::string() : "must be > 0 degrees, not " + text;
         },
         "DEG > 0");
     auto* precision =
@@ -130,8 +130,13 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
             ->excludes("--shard")
             ->excludes("--resume");
     cmd->add_option("--max-models", a->max_models, "With --precision: at most this many candidates per run")
-        ->check(CLI::Range(kPrecisionBatch, std::numeric_limits<int>::max())
-                    .description("at least one batch (" + std::to_string(kPrecisionBatch) + " candidates)"))
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return std::stoll(text) >= kPrecisionBatch
+                           ? std::string()
+                           : text + " is below one batch (" + std::to_string(kPrecisionBatch) + " candidates a run)";
+            },
+            "N >= " + std::to_string(kPrecisionBatch)))
         ->needs(precision)
         ->capture_default_str();
     cmd->callback([a, &result] { result.exit_code = runStudyCommand(*a); });
