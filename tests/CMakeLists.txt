@@ -29,6 +29,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_study_interrupt
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_study_interrupt.py --ankle $<TARGET_FILE:ankle>)
   set_tests_properties(cli_invalid_inputs cli_solver_failures cli_study_interrupt PROPERTIES TIMEOUT 600)
+  # The statistics, --precision and the sensitivity analysis through the command line (issue 10).
+  add_test(NAME cli_statistics
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_statistics.py --ankle $<TARGET_FILE:ankle>)
+  set_tests_properties(cli_statistics PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures, cli_study_interrupt) are not run")
 endif()

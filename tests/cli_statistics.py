@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""The statistical answer through the command line (issue 10):
+
+  summary    `ankle study --models 30` writes runs[].comparisons with exactly the issue's keys,
+             runs[].error_deg[name].ci95 and best_share beside the old avg and max, and the
+             same summary.json bytes with 1 and 2 threads;
+  report     report.md has the comparison table, the generated findings and the paper's claim;
+  precision  `--precision 5 --max-models 100` stops after one batch and writes precision.json;
+  sensitivity `ankle sensitivity --samples 4` unsharded, and as shards 0/2 and 1/2 merged,
+             give the same sensitivity.json;
+  bad input  --precision 0, --max-models below a batch, --samples not a power of two, an
+             unknown run id: exit 2, one line on stderr, nothing written.
+
+usage: cli_statistics.py --ankle PATH/TO/ankle
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+failures = []
+
+
+def fail(case, why):
+    failures.append(f"FAIL {case}: {why}")
+    print(failures[-1], flush=True)
+
+
+def run(ankle, args):
+    return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--ankle", required=True)
+    ankle = ap.parse_args().ankle
+    with tempfile.TemporaryDirectory() as tmp:
+        one, two = os.path.join(tmp, "one"), os.path.join(tmp, "two")
+        for d, t in ((one, "1"), (two, "2")):
+            r = run(ankle, ["study", "--models", "30", "--threads", t, "--quiet", "--out", d])
+            if r.returncode != 0:
+                fail("summary", f"study exited {r.returncode}: {r.stderr}")
+                return
+        s1 = open(os.path.join(one, "summary.json"), "rb").read()
+        if s1 != open(os.path.join(two, "summary.json"), "rb").read():
+            fail("summary", "summary.json differs between 1 and 2 threads")
+        summary = json.loads(s1)
+        keys = {"a", "b", "n", "mean_diff_deg", "ci95_deg", "wilcoxon_p", "holm_p", "a_better_share"}
+        for run_ in summary["runs"]:
+            names = list(run_["error_deg"])
+            k = len(names)
+            if len(run_["comparisons"]) != k * (k - 1) // 2:
+                fail("summary", f"run {run_['id']}: {len(run_['comparisons'])} comparisons for {k} approaches")
+            for c in run_["comparisons"]:
+                if set(c) != keys:
+                    fail("summary", f"comparison keys {sorted(c)}")
+                if c["a"] not in names or c["b"] not in names or len(c["ci95_deg"]) != 2:
+                    fail("summary", f"comparison {c}")
+                if not (c["holm_p"] >= c["wilcoxon_p"]):
+                    fail("summary", f"holm_p below wilcoxon_p in {c}")
+            for name, e in run_["error_deg"].items():
+                if not {"avg", "max", "ci95", "best_share"} <= set(e):
+                    fail("summary", f"error_deg[{name}] keys {sorted(e)}")
+                elif not (e["ci95"][0] <= e["avg"] <= e["ci95"][1]):
+                    fail("summary", f"error_deg[{name}]: avg outside its interval")
+        report = open(os.path.join(one, "report.md"), encoding="utf-8").read()
+        for heading in ("## Pairwise comparisons", "## Findings from the statistics", "## The paper's claim on our data"):
+            if heading not in report:
+                fail("report", f"no '{heading}'")
+
+        prec = os.path.join(tmp, "prec")
+        r = run(ankle, ["study", "--precision", "5", "--max-models", "100", "--threads", "2", "--quiet", "--out", prec])
+        if r.returncode != 0:
+            fail("precision", f"exit {r.returncode}: {r.stderr}")
+        else:
+            p = json.load(open(os.path.join(prec, "precision.json")))
+            if [x["candidates"] for x in p["runs"]] != [100] * len(p["runs"]):
+                fail("precision", f"counts {[x['candidates'] for x in p['runs']]}")
+            if json.load(open(os.path.join(prec, "summary.json")))["candidates"] != 100 * len(p["runs"]):
+                fail("precision", "summary.json does not hold the batches")
+
+        whole, s0, s1_, merged = (os.path.join(tmp, n) for n in ("whole", "s0", "s1", "merged"))
+        common = ["sensitivity", "--run", "1", "--samples", "4", "--threads", "2", "--quiet"]
+        steps = [common + ["--out", whole], common + ["--shard", "0/2", "--out", s0],
+                 common + ["--shard", "1/2", "--out", s1_], ["sensitivity-merge", s0, s1_, "--out", merged]]
+        for args in steps:
+            r = run(ankle, args)
+            if r.returncode != 0:
+                fail("sensitivity", f"{' '.join(args)} exited {r.returncode}: {r.stderr}")
+                break
+        else:
+            a = open(os.path.join(whole, "sensitivity.json"), "rb").read()
+            if a != open(os.path.join(merged, "sensitivity.json"), "rb").read():
+                fail("sensitivity", "merged shards differ from the unsharded analysis")
+            if len(json.loads(a)["outputs"]) < 3:
+                fail("sensitivity", "too few outputs")
+
+        bad = os.path.join(tmp, "bad")
+        for args in (["study", "--precision", "0"], ["study", "--precision", "0.05", "--max-models", "50"],
+                     ["sensitivity", "--run", "1", "--samples", "100"], ["sensitivity", "--run", "nope"]):
+            r = run(ankle, args + ["--out", bad])
+            lines = [l for l in r.stderr.splitlines() if l.strip()]
+            if r.returncode != 2 or len(lines) != 1:
+                fail("bad input", f"{' '.join(args)}: exit {r.returncode}, stderr {r.stderr!r}")
+            if os.path.exists(bad):
+                fail("bad input", f"{' '.join(args)} wrote {bad}")
+    if failures:
+        sys.exit(1)
+    print("all statistics checks passed")
+
+
+if __name__ == "__main__":
+    main()
