@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <future>
 #include <sstream>
 
 #include "app/common/output_files.h"
@@ -83,11 +84,18 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
     if (term.available) {
-        FigureWriter writer(fig_dir, term);
-        for (const FigurePlan& plan : plans) {
-            figures.push_back(writer.draw(plan));
+        // Each figure is its own gnuplot process: drawn at the same time, the statistics'
+        // figures cost the report no time beside the slowest one (the geometry).
+        std::vector<std::future<FigureOutcome>> drawing;
+        for (const FigurePlan& plan : plans)
+            drawing.push_back(std::async(std::launch::async, [&fig_dir, &term, &plan] {
+                FigureWriter writer(fig_dir, term);
+                return writer.draw(plan);
+            }));
+        for (std::size_t i = 0; i < plans.size(); ++i) {
+            figures.push_back(drawing[i].get());
             // A figure of the other format left by an earlier report would now be stale.
-            const std::string other = fig_dir + "/" + plan.stem + (term.extension == ".png" ? ".svg" : ".png");
+            const std::string other = fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
             ::unlink(other.c_str());
         }
     } else {
