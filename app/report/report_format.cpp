@@ -49,7 +49,8 @@ std::string fileSafe(const std::string& s) {
 std::string lastLines(const std::string& s, int n) {
     std::size_t at = s.size();
     for (int k = 0; k < n && at != std::string::npos && at > 0; ++k) at = s.rfind('\n', at - 1);
-    std::string out = at == std::string::npos ? s : s.substr(at + 1);
+    // No newline found (or nothing at all, as from a gnuplot killed at its time limit): all of s.
+    std::string out = at == std::string::npos || at >= s.size() ? s : s.substr(at + 1);
     std::size_t fence;
     while ((fence = out.find("```")) != std::string::npos) out.replace(fence, 3, "'''");
     return out;

@@ -71,6 +71,7 @@ std::string sentence(const RunRow& r, const PairComparison& c) {
 
 std::string pValue(double p) {
     if (!std::isfinite(p)) return kDash;
+    if (p < 1e-300) return "< 1e-300";  // the normal tail underflows a double
     char buf[32];
     if (p < 0.001) std::snprintf(buf, sizeof buf, "%.1e", p);
     else std::snprintf(buf, sizeof buf, "%.3f", p);
