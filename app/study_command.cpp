@@ -54,6 +54,9 @@ int runStudyCommand(const StudyArgs& a) {
                                                     : readDefaultStudy();
 
     keepHeapBetweenSolves();
+    if (approachNames(study.random_approaches).size() < 2)
+        std::fprintf(stderr, "note: the study has a single approach: nothing to compare (no comparisons in "
+                             "summary.json); the rest is written as usual\n");
     if (a.precision_deg > 0) {
         StudyDescription grown = study;
         const PrecisionTarget target{a.precision_deg, a.max_models};

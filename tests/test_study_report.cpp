@@ -226,7 +226,8 @@ TEST(StudyReport, FiguresAreRealImages) {
     EXPECT_FALSE(has(md, "could not be drawn")) << md;
 
     const std::vector<std::string> figures = linkedFigures(md);
-    ASSERT_EQ(figures.size(), 4u) << md;  // geometry, responses for geo 0.5 and 1.5, errors
+    // geometry, responses for geo 0.5 and 1.5, errors; then the statistics' intervals, win rates, convergence
+    ASSERT_EQ(figures.size(), 7u) << md;
     const std::string ext = fs::path(figures[0]).extension().string();
     EXPECT_EQ(figures[0], "figures/geometry" + ext);
     EXPECT_EQ(figures[1], "figures/responses_geo_0.5mm" + ext);

@@ -55,15 +55,21 @@ FigurePlan meanIntervalFigure(const std::vector<RunRow>& rows) {
         for (const RunRow& r : rows) labels.push_back(r.label());
         s << "set xtics nomirror " << xtics(labels, 1) << "\n";
         std::vector<std::string> files;
+        int points = 0;
         for (int k = 0; k < k_count; ++k) {
             std::ostringstream d;
             for (std::size_t r = 0; r < rows.size(); ++r) {
                 const ApproachError* e = findError(rows[r], names[k]);
                 if (!e || !std::isfinite(e->avg_deg)) continue;
+                ++points;
                 d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg_deg) << ' ' << num(e->ci95_lo_deg)
                   << ' ' << num(e->ci95_hi_deg) << '\n';
             }
             files.push_back(w.data(d.str()));
+        }
+        if (points == 0) {  // no accepted model in any run: an empty figure needs a fixed range
+            s << "set yrange [0:1]\nset label 1 'no accepted models' at graph 0.5,0.5 center\nplot NaN notitle\n";
+            return s.str();
         }
         s << "plot ";
         for (int k = 0; k < k_count; ++k)
@@ -111,13 +117,14 @@ FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
                     d << j << ' ' << i << ' ' << num(i == j || !std::isfinite(m[i][j]) ? 50.0 : m[i][j]) << ' '
                       << (i == j || !std::isfinite(m[i][j]) ? std::string("\"\"") : "\"" + fixed(m[i][j], 0) + "\"")
                       << '\n';
-            s << "set title " << gnuplotQuote(r.label() + ": " + r.params()) << "\n"
-              << "set xrange [-0.5:" << num(k - 0.5) << "]\nset yrange [" << num(k - 0.5) << ":-0.5]\n"
-              << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
-            if (k < 2) {
-                s << "set label 1 'nothing to compare' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+            s << "set title " << gnuplotQuote(r.label() + ": " + r.params()) << "\n";
+            if (k < 2) {  // gnuplot needs fixed ranges to draw an empty panel
+                s << "set xrange [0:1]\nset yrange [0:1]\nset xtics ()\nset ytics ()\n"
+                  << "set label 1 'nothing to compare' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
                 continue;
             }
+            s << "set xrange [-0.5:" << num(k - 0.5) << "]\nset yrange [" << num(k - 0.5) << ":-0.5]\n"
+              << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
             const std::string f = gnuplotQuote(w.data(d.str()));
             s << "plot " << f << " using 1:2:3 with image, " << f
               << " using 1:2:4 with labels font ',11'\n";
@@ -171,6 +178,9 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
                 }
                 files.push_back(count > 0 ? w.data(d.str()) : "");
             }
+            const bool empty = std::all_of(files.begin(), files.end(), [](const std::string& f) { return f.empty(); });
+            s << (empty ? "set xrange [0:1]\nset yrange [0:1]\nset label 1 'no accepted models' at graph 0.5,0.5 center\n"
+                        : "set xrange [*:*]\nset yrange [0:*]\nunset label 1\n");
             s << "plot ";
             bool first = true;
             for (std::size_t k = 0; k < names.size(); ++k) {

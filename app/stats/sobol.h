@@ -1,6 +1,6 @@
 // Sobol sensitivity indices from Saltelli's sampling, with Jansen's estimators
-// (Saltelli et al. 2010, "Variance based sensitivity analysis of model output", Table 2,
-// estimators (f) for the first-order index and (f) for the total index).
+// (Jansen 1999, in the form of Saltelli et al. 2010, "Variance based sensitivity analysis of
+// model output. Design and estimator for the total sensitivity index", Table 2).
 //
 // Given two independent N×d input matrices A and B and k groups of their columns, AB_g is A
 // with group g's columns taken from B. With the model's outputs on the rows of A, B and every
