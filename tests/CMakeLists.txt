@@ -38,6 +38,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_study_interrupt
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_study_interrupt.py --ankle $<TARGET_FILE:ankle>)
   set_tests_properties(cli_invalid_inputs cli_solver_failures cli_study_interrupt PROPERTIES TIMEOUT 600)
+  # The statistics, --precision and the sensitivity analysis through the command line (issue 10).
+  add_test(NAME cli_statistics
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_statistics.py --ankle $<TARGET_FILE:ankle>)
+  set_tests_properties(cli_statistics PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures, cli_study_interrupt) are not run")
 endif()
@@ -49,3 +53,10 @@ ankle_test(test_study_plan test_study_plan.cpp)
 ankle_test(test_study_manifest test_study_manifest.cpp)
 ankle_test(test_study_summary test_study_summary.cpp)
 ankle_test(test_candidate_file test_candidate_file.cpp)
+# The statistics (issue 10): one concept a file in app/stats/, each tested here.
+ankle_test(test_bootstrap test_bootstrap.cpp)
+ankle_test(test_wilcoxon test_wilcoxon.cpp)
+ankle_test(test_holm test_holm.cpp)
+ankle_test(test_sobol test_sobol.cpp)
+ankle_test(test_run_statistics test_run_statistics.cpp)
+ankle_test(test_sensitivity_inputs test_sensitivity_inputs.cpp)

@@ -1,10 +1,13 @@
 // Approaches declared in the study (issue 8, item 4): the Table 1 study that declares the
-// paper's five approaches gives the bytes it gave when they were written into the code (the
-// old <approaches random="3"/> form too); the declared approaches reach the records, the
+// paper's five approaches gives the candidates.jsonl bytes it gave when they were written into
+// the code, and summary.json's fields of then with their values (the old <approaches random="3"/>
+// form too); the declared approaches reach the records, the
 // summary and the report by name; bad declarations are refused at their line; and
 // xml/README.md documents exactly the registered kinds.
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -61,6 +64,21 @@ const ModelTextLoader kEmbedded = [](const std::string&) { return ModelText{defa
 
 // --- The regression: the same bytes as before the approaches were declared -----------
 
+// summary.json without what the statistics (issue 10) added after the baseline was made:
+// every field the baseline has must be there with the same value.
+nlohmann::json withoutStatistics(const std::string& summary_text) {
+    nlohmann::json j = nlohmann::json::parse(summary_text);
+    j.erase("statistics");
+    for (nlohmann::json& run : j.at("runs")) {
+        run.erase("comparisons");
+        for (auto& [name, error] : run.at("error_deg").items()) {
+            error.erase("ci95");
+            error.erase("best_share");
+        }
+    }
+    return j;
+}
+
 const fs::path kBefore = kSource / "tests/data/table1_models2";  // see its README.md
 
 TEST(DeclaredApproaches, Table1GivesTheBytesOfBefore) {
@@ -70,7 +88,7 @@ TEST(DeclaredApproaches, Table1GivesTheBytesOfBefore) {
     TempDir tmp;
     runInto(study, tmp.path, 2, false);
     EXPECT_TRUE(slurp(tmp.path / "candidates.jsonl") == slurp(kBefore / "candidates.jsonl"));
-    EXPECT_TRUE(slurp(tmp.path / "summary.json") == slurp(kBefore / "summary.json"));
+    EXPECT_EQ(withoutStatistics(slurp(tmp.path / "summary.json")), nlohmann::json::parse(slurp(kBefore / "summary.json")));
 }
 
 TEST(DeclaredApproaches, TheOldFormReadsAsThePapersFive) {
@@ -91,7 +109,7 @@ TEST(DeclaredApproaches, TheOldFormReadsAsThePapersFive) {
     TempDir tmp;
     runInto(old, tmp.path, 2, false);
     EXPECT_TRUE(slurp(tmp.path / "candidates.jsonl") == slurp(kBefore / "candidates.jsonl"));
-    EXPECT_TRUE(slurp(tmp.path / "summary.json") == slurp(kBefore / "summary.json"));
+    EXPECT_EQ(withoutStatistics(slurp(tmp.path / "summary.json")), nlohmann::json::parse(slurp(kBefore / "summary.json")));
 }
 
 // --- The study with more approaches -----------------------------------------------

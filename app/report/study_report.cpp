@@ -2,12 +2,15 @@
 
 #include <unistd.h>
 
+#include <future>
 #include <sstream>
 
 #include "app/common/output_files.h"
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
+#include "app/report/statistics_figures.h"
+#include "app/report/statistics_tables.h"
 #include "app/report/study_figures.h"
 #include "description/approach_kinds.h"
 
@@ -45,7 +48,8 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
           "m and geo_mod, which approach comes closest), not the numbers.\n\n";
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
-       << paperFindings(study, summary, rows) << rejectionsSection(sorted, rows);
+       << paperFindings(study, summary, rows) << comparisonTable(rows) << statisticalFindings(rows)
+       << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
 
     // Figures.
     md << "## Figures\n\n";
@@ -77,16 +81,24 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
 
     const std::vector<RunRow> rows = runRows(study, summary);
     const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
-    const std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
+    std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
+    for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
     if (term.available) {
-        FigureWriter writer(fig_dir, term);
-        for (const FigurePlan& plan : plans) {
-            figures.push_back(writer.draw(plan));
+        // Each figure is its own gnuplot process: drawn at the same time, the statistics'
+        // figures cost the report no time beside the slowest one (the geometry).
+        std::vector<std::future<FigureOutcome>> drawing;
+        for (const FigurePlan& plan : plans)
+            drawing.push_back(std::async(std::launch::async, [&fig_dir, &term, &plan] {
+                FigureWriter writer(fig_dir, term);
+                return writer.draw(plan);
+            }));
+        for (std::size_t i = 0; i < plans.size(); ++i) {
+            figures.push_back(drawing[i].get());
             // A figure of the other format left by an earlier report would now be stale.
-            const std::string other = fig_dir + "/" + plan.stem + (term.extension == ".png" ? ".svg" : ".png");
+            const std::string other = fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
             ::unlink(other.c_str());
         }
     } else {
