@@ -14,6 +14,15 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DEIGEN_NO_DEBUG")
 
 option(ANKLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANKLE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The Python module (python/) loads into an uninstrumented interpreter: not with sanitizers.
+if(ANKLE_SANITIZE OR ANKLE_FUZZ)
+  set(ANKLE_PYTHON_DEFAULT OFF)
+else()
+  set(ANKLE_PYTHON_DEFAULT ON)
+endif()
+option(ANKLE_PYTHON "Build the Python module ankle_prestrain (pybind11)" ${ANKLE_PYTHON_DEFAULT})
+# The libraries also go into the Python extension module: position-independent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(ANKLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -35,6 +44,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's python3 has python3-numpy, -pytest, -pandas (install-deps.sh); an interpreter
+# earlier on PATH (pyenv, conda) may lack them. -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter for the module and the tests")
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
@@ -54,3 +68,10 @@ if(BUILD_TESTING)
   add_subdirectory(validation)
   add_subdirectory(tests)
 endif()
+if(ANKLE_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# `cmake --install`: the program, the libraries with their headers, the CMake package
+# ankle_prestrainConfig.cmake, the Python module and the reference models.
+include(cmake/install_package.cmake)

@@ -8,6 +8,7 @@ packages=(
   libsimbody-dev libeigen3-dev coinor-libipopt-dev libtinyxml2-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-14-dev)

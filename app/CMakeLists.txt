@@ -7,7 +7,7 @@ add_library(ankle_common
   common/directory_lock.cpp
   common/interrupt_guard.cpp
 )
-target_include_directories(ankle_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ankle_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
 
 add_library(ankle_app
   response_table.cpp
@@ -37,7 +37,7 @@ target_sources(ankle_app PRIVATE
   study_command.cpp
   bench_study_command.cpp
 )
-target_include_directories(ankle_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ankle_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
 target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
 
 add_executable(ankle main.cpp)

@@ -9,5 +9,5 @@ add_library(ankle_model
   statics.cpp
   load_sweep.cpp
 )
-target_include_directories(ankle_model PUBLIC ${PROJECT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})
+target_include_directories(ankle_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain> ${Simbody_INCLUDE_DIR})
 target_link_libraries(ankle_model PUBLIC ankle_description ${Simbody_LIBRARIES} Eigen3::Eigen PkgConfig::IPOPT)

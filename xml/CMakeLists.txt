@@ -4,7 +4,7 @@ add_library(ankle_xml
   model_writer.cpp
   xml_values.cpp
 )
-target_include_directories(ankle_xml PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ankle_xml PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
 target_link_libraries(ankle_xml PUBLIC ankle_description tinyxml2::tinyxml2 Eigen3::Eigen)
 # The default model, embedded so that the program runs without the source tree.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/planar_ankle.xml ANKLE_DEFAULT_MODEL_XML)

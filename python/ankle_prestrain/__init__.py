@@ -1,0 +1,19 @@
+"""ankle_prestrain: ligament prestrain in multibody joint models, from Python.
+
+    import ankle_prestrain as ap
+    model = ap.load_model("xml/planar_ankle.xml")
+    model.ligaments["ATF"].slack_length *= 0.98
+    response = model.solve()
+    print(response.moment_Nm, response.dtheta_deg)
+
+load_model() and model_from_string() read a model (bad input raises InputError with the
+program's `FILE:LINE: what is wrong`), Model.solve() gives a Response of numpy arrays named as
+the columns of `ankle solve`'s response.csv, and run_study() runs `ankle study`.
+"""
+from ._core import InputError, __version__
+from .model import Model, load_model, model_from_string
+from .response import Response
+from .study import Study, run_study
+
+__all__ = ["InputError", "Model", "Response", "Study", "load_model", "model_from_string", "run_study",
+           "__version__"]

@@ -1,0 +1,240 @@
+"""Model: a validated model description whose parameters are read and set by name."""
+import os
+
+from . import _core
+from .response import Response
+
+
+def load_model(path=None):
+    """The model in the XML file at `path`, or the embedded reference planar ankle if None.
+
+    Raises InputError (a ValueError) with `FILE:LINE: what is wrong` on bad input.
+    """
+    return Model(_core.load_model("" if path is None else os.fspath(path)))
+
+
+def model_from_string(xml, name="<string>"):
+    """The model in the XML text `xml`; `name` stands for the file in messages."""
+    return Model(_core.model_from_string(xml, name))
+
+
+def _read_only(array):
+    # A copy of the model's value: writing into it would change nothing, so it cannot be written.
+    array.flags.writeable = False
+    return array
+
+
+class _Named:
+    """Attribute access by name to one part of a model, routed to the core's get and set."""
+
+    __slots__ = ("_core",)
+    _fixed = ()  # attributes of the view itself, not of the model
+
+    def _names(self):
+        raise NotImplementedError
+
+    def _get(self, name):
+        raise NotImplementedError
+
+    def _set(self, name, value):
+        raise NotImplementedError
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        value = self._get(name)
+        return _read_only(value) if hasattr(value, "flags") else value
+
+    def __setattr__(self, name, value):
+        if name.startswith("_") or name in self._fixed:
+            raise AttributeError(f"'{name}' cannot be set")
+        self._set(name, value)
+
+    def parameters(self):
+        """Every parameter by name, as a dict."""
+        return {n: getattr(self, n) for n in self._names()}
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self._names()))
+
+    def __repr__(self):
+        body = ", ".join(f"{k}={v!r}" for k, v in self.parameters().items())
+        return f"{type(self).__name__}({body})"
+
+
+class Ligament(_Named):
+    """A ligament: its law's parameters (`A`, `B`, ...), `slack_length` [mm] and `slack_factor`,
+    `origin` and `insertion` [mm]. Setting one re-validates the model (InputError)."""
+
+    __slots__ = ("name",)
+    _fixed = ("name", "slack_kind", "origin_body", "insertion_body")
+    _ends = ("origin", "insertion")
+
+    def __init__(self, core, name):
+        object.__setattr__(self, "_core", core)
+        object.__setattr__(self, "name", name)
+
+    def _names(self):
+        return list(self._core.ligament_parameter_names(self.name)) + list(self._ends)
+
+    def _get(self, name):
+        if name in self._ends:
+            return self._core.attachment(self.name, name)
+        if name == "slack_kind":
+            return self._core.slack_kind(self.name)
+        if name.endswith("_body") and name[:-5] in self._ends:
+            return self._core.attachment_body(self.name, name[:-5])
+        return self._core.ligament_parameter(self.name, name)
+
+    def _set(self, name, value):
+        if name in self._ends:
+            self._core.set_attachment(self.name, name, value)
+        else:
+            self._core.set_ligament_parameter(self.name, name, value)
+
+
+class Sphere(_Named):
+    """One sphere of a contact: `centre` [mm], `radius` [mm], `E` [MPa], `nu`; `body`, `concave`."""
+
+    __slots__ = ("contact", "index")
+    _fixed = ("contact", "index", "body", "concave")
+
+    def __init__(self, core, contact, index):
+        object.__setattr__(self, "_core", core)
+        object.__setattr__(self, "contact", contact)
+        object.__setattr__(self, "index", index)
+
+    def _names(self):
+        return list(_core.Model.sphere_parameter_names)
+
+    def _get(self, name):
+        if name == "body":
+            return self._core.sphere_body(self.contact, self.index)
+        if name == "concave":
+            return self._core.sphere_concave(self.contact, self.index)
+        return self._core.sphere(self.contact, self.index, name)
+
+    def _set(self, name, value):
+        self._core.set_sphere(self.contact, self.index, name, value)
+
+
+class Contact:
+    """A contact: its two spheres, `first` (the concave one of a ball in a socket) and `second`."""
+
+    __slots__ = ("name", "first", "second")
+
+    def __init__(self, core, name):
+        self.name = name
+        self.first = Sphere(core, name, 0)
+        self.second = Sphere(core, name, 1)
+
+    @property
+    def concave(self):
+        """The socket of a ball in a socket (None for two convex spheres)."""
+        return self.first if self.first.concave else None
+
+    @property
+    def convex(self):
+        """The ball of a ball in a socket (None for two convex spheres)."""
+        return self.second if self.first.concave else None
+
+    def __repr__(self):
+        return f"Contact({self.name!r}, first={self.first!r}, second={self.second!r})"
+
+
+class _Section(_Named):
+    """The <load> or <solver> element: its attributes by their names in the file."""
+
+    __slots__ = ("_kind",)
+
+    def __init__(self, core, kind):
+        object.__setattr__(self, "_core", core)
+        object.__setattr__(self, "_kind", kind)
+
+    def _names(self):
+        return list(getattr(_core.Model, self._kind + "_parameter_names"))
+
+    def _get(self, name):
+        return getattr(self._core, self._kind)(name)
+
+    def _set(self, name, value):
+        getattr(self._core, "set_" + self._kind)(name, value)
+
+
+class Load(_Section):
+    """The load: `moment_min`, `moment_max` [N·m], `steps`, `axis`, constant `moment` [N·m] and
+    `force` [N]."""
+
+    __slots__ = ()
+
+    def __init__(self, core):
+        super().__init__(core, "load")
+
+
+class Solver(_Section):
+    """The solver settings: `tolerance`, `newton_iterations`, `assembler_iterations`,
+    `ipopt_iterations`, `subdivisions`."""
+
+    __slots__ = ()
+
+    def __init__(self, core):
+        super().__init__(core, "solver")
+
+
+class Model:
+    """A model description, validated; edited through `ligaments`, `contacts`, `load`, `solver`."""
+
+    __slots__ = ("_core",)
+
+    def __init__(self, core):
+        self._core = core
+
+    @property
+    def name(self):
+        return self._core.name
+
+    @property
+    def source_file(self):
+        return self._core.source_file
+
+    @property
+    def joint(self):
+        """'planar' or 'free'."""
+        return self._core.joint
+
+    @property
+    def ligaments(self):
+        """The ligaments by name, in the file's order."""
+        return {n: Ligament(self._core, n) for n in self._core.ligament_names()}
+
+    @property
+    def contacts(self):
+        """The contacts by name, in the file's order."""
+        return {n: Contact(self._core, n) for n in self._core.contact_names()}
+
+    @property
+    def load(self):
+        return Load(self._core)
+
+    @property
+    def solver(self):
+        return Solver(self._core)
+
+    def solve(self):
+        """The rest location and the load sweep: a Response (the GIL is released meanwhile)."""
+        return Response(self._core.solve())
+
+    def to_xml(self):
+        """The model in the XML format, every number written to read back the same."""
+        return self._core.to_xml()
+
+    def save(self, path):
+        """Writes to_xml() to `path`."""
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(self.to_xml())
+
+    def copy(self):
+        return Model(_core.Model(self._core))
+
+    def __repr__(self):
+        return f"Model({self.name!r}, joint={self.joint!r}, source={self.source_file!r})"

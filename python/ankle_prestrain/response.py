@@ -1,0 +1,84 @@
+"""Response: a solved load sweep, as the columns of `ankle solve`'s response.csv."""
+import functools
+
+_LIGAMENT_COLUMNS = ("length_mm", "strain", "force_N")
+_CONTACT_COLUMNS = ("penetration_mm", "force_N")
+
+
+class Response:
+    """One row per load step. Each response.csv column is an attribute and an item:
+    numbers as a numpy array (`moment_Nm`, `theta_deg`, `x_mm`, `y_mm`, `dtheta_deg`,
+    `residual`, the free joint's `inversion_deg`, `internal_rotation_deg`, `z_mm`,
+    `residual_Mx_Nmm` ... `residual_Fz_N`, `iterations`, `min_eigenvalue`, `subdivisions`, and
+    each element's columns), the text columns (`solver`, `reason`, `last_path`) as lists of str.
+    `rest` is the rest location's row as a dict; `ligaments` and `contacts` hold each
+    element's arrays by name (`response.ligaments["ATF"]["force_N"]`).
+    """
+
+    def __init__(self, data):
+        self.columns = list(data["columns"])
+        self.rest = data["rest"]
+        numbers = data["numbers"]
+        numbers.flags.writeable = False
+        self._numbers = numbers
+        self._texts = data["texts"]
+        self._index = {c: i for i, c in enumerate(self.columns)}
+
+    def __getitem__(self, column):
+        text = self._texts.get(column)
+        if text is not None:
+            return text
+        try:
+            return self._numbers[:, self._index[column]]
+        except KeyError:
+            raise KeyError(f"no column '{column}' (columns: {', '.join(self.columns)})") from None
+
+    def __getattr__(self, column):
+        if column.startswith("_"):
+            raise AttributeError(column)
+        try:
+            return self[column]
+        except KeyError as e:
+            raise AttributeError(str(e)) from None
+
+    def __len__(self):
+        return self._numbers.shape[0]
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self.columns))
+
+    def _elements(self, marker, parts):
+        names = [c[: -len(marker)] for c in self.columns if c.endswith(marker)]
+        return {n: {p: self[f"{n}_{p}"] for p in parts} for n in names}
+
+    @functools.cached_property
+    def ligaments(self):
+        """Per ligament: {"length_mm", "strain", "force_N"} arrays."""
+        return self._elements("_length_mm", _LIGAMENT_COLUMNS)
+
+    @functools.cached_property
+    def contacts(self):
+        """Per contact: {"penetration_mm", "force_N"} arrays."""
+        return self._elements("_penetration_mm", _CONTACT_COLUMNS)
+
+    @property
+    def complete(self):
+        """The rest location and every load step solved."""
+        return self.rest["solver"] != "failed" and all(s != "failed" for s in self.solver)
+
+    def at(self, moment_Nm, tolerance=1e-9):
+        """The row of the load step at `moment_Nm`, as a dict."""
+        moments = self.moment_Nm
+        for i, m in enumerate(moments):
+            if abs(m - moment_Nm) <= tolerance:
+                return {c: self[c][i] for c in self.columns}
+        raise KeyError(f"no load step at {moment_Nm} N*m")
+
+    def to_pandas(self):
+        """The table as a pandas DataFrame, one column per response.csv column."""
+        import pandas
+
+        return pandas.DataFrame({c: self[c] for c in self.columns})
+
+    def __repr__(self):
+        return f"Response({len(self)} load steps, {len(self.columns)} columns)"

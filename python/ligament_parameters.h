@@ -1,0 +1,28 @@
+// The one place the Python binding knows a ligament's law parameters and slack kinds.
+// Everything Python reads or sets on a ligament by name, but its attachments, goes through
+// these functions, so that a new law's parameters reach Python without binding changes:
+// only their bodies follow the description's law registry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "description/description.h"
+
+namespace ankle::python {
+
+// The names ligamentParameter() takes for `ligament`: its law's parameters, then the slack
+// ("slack_length" [mm] and "slack_factor" [-], both readable whichever kind the file gives).
+std::vector<std::string> ligamentParameterNames(const ModelDescription& model, const Ligament& ligament);
+
+// The value of a parameter by name; throws std::out_of_range for a name it does not have.
+double ligamentParameter(const ModelDescription& model, const Ligament& ligament, const std::string& name);
+
+// Sets a parameter by name (setting a slack kind's value makes it the ligament's slack kind);
+// throws std::out_of_range for a name it does not have. Does not validate.
+void setLigamentParameter(Ligament& ligament, const std::string& name, double value);
+
+// How the file gives the slack: "slack_factor" or "slack_length".
+std::string slackKindName(const Ligament& ligament);
+
+}  // namespace ankle::python

@@ -1,0 +1,52 @@
+// run_study: `ankle study` from Python. The study runs on the C++ threads with the GIL
+// released; SIGINT and SIGTERM are caught by the runner for the run (app/common/interrupt_guard.h)
+// and stop it after the candidates in progress, as for the command, and the package then
+// raises KeyboardInterrupt (ankle_prestrain/study.py).
+#include <pybind11/pybind11.h>
+
+#include <thread>
+
+#include "app/study/allocator_tuning.h"
+#include "app/study/study_runner.h"
+#include "python/bindings.h"
+#include "xml/study_reader.h"
+
+namespace py = pybind11;
+
+namespace ankle::python {
+
+void bindStudy(py::module_& m) {
+    m.def(
+        "run_study",
+        [](const std::string& path, const std::string& out, int models, int threads, bool progress, bool resume) {
+            const StudyDescription study = path.empty() ? readDefaultStudy() : readStudyFile(path);
+            StudyRunOptions options;
+            options.out_dir = out;
+            options.models = models;
+            options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            options.progress = progress;
+            options.resume = resume;
+            StudyRunResult r;
+            {
+                py::gil_scoped_release release;
+                keepHeapBetweenSolves();
+                r = runStudy(study, options);
+            }
+            py::dict d;
+            d["planned"] = r.planned;
+            d["reused"] = r.reused;
+            d["computed"] = r.computed;
+            d["accepted"] = r.accepted;
+            d["recorded"] = r.recorded;
+            d["summarized"] = r.summarized;
+            d["wall_s"] = r.wall_s;
+            d["interrupted_by"] = r.interrupted_by;
+            return d;
+        },
+        py::arg("path"), py::arg("out"), py::arg("models"), py::arg("threads"), py::arg("progress"),
+        py::arg("resume"),
+        "Runs the study at path (the embedded Table 1 study for an empty path) into out; models, threads: 0 for "
+        "the description's count and every core");
+}
+
+}  // namespace ankle::python
