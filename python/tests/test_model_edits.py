@@ -1,0 +1,106 @@
+"""Parameters read and set by name: re-validation, InputError on bad values, and edits
+that change the result."""
+import numpy as np
+import pytest
+
+import ankle_prestrain as ap
+
+
+@pytest.fixture
+def model(planar_xml):
+    return ap.load_model(planar_xml)
+
+
+@pytest.mark.parametrize("name, value", [("A", 0), ("A", -3), ("B", 0), ("B", float("nan")), ("slack_length", -1),
+                                         ("slack_factor", 0), ("A", float("inf"))])
+def test_bad_ligament_value_raises_and_keeps_the_model(model, name, value):
+    before = model.to_xml()
+    with pytest.raises(ap.InputError, match=r"planar_ankle\.xml:\d+: ligament 'ATF'"):
+        setattr(model.ligaments["ATF"], name, value)
+    assert model.to_xml() == before
+
+
+@pytest.mark.parametrize("part, name, value, fragment", [
+    ("contact", "radius", 30, "convex radius"),       # the ball larger than its socket
+    ("contact", "nu", 0.5, "nu must lie in"),
+    ("contact", "E", 0, "E [MPa] must be > 0"),
+    ("load", "steps", 1, "load steps must be at least 2"),
+    ("load", "moment_min", 6, "moment_min must not exceed moment_max"),
+    ("load", "axis", (1, 0, 0), "planar joint takes a load axis along z only"),
+    ("solver", "tolerance", 0, "solver tolerance must be > 0"),
+])
+def test_bad_values_elsewhere(model, part, name, value, fragment):
+    target = {"contact": model.contacts["medial"].second, "load": model.load, "solver": model.solver}[part]
+    before = model.to_xml()
+    with pytest.raises(ap.InputError, match=r"planar_ankle\.xml:\d+: ") as caught:
+        setattr(target, name, value)
+    assert fragment in str(caught.value)
+    assert model.to_xml() == before
+
+
+def test_unknown_names_and_wrong_types(model):
+    atf = model.ligaments["ATF"]
+    with pytest.raises(AttributeError):
+        atf.stiffness_typo = 3
+    with pytest.raises(AttributeError):
+        atf.stiffness_typo
+    with pytest.raises(AttributeError):
+        atf.slack_kind = "slack_length"
+    with pytest.raises(TypeError):
+        atf.A = "ten"
+    with pytest.raises(TypeError):
+        atf.origin = (1, 2)
+    with pytest.raises(KeyError):
+        model.ligaments["nope"]
+    with pytest.raises(ValueError):  # a read value is a copy: it cannot be written
+        atf.origin[0] = 1
+
+
+def test_set_values_read_back(model):
+    atf = model.ligaments["ATF"]
+    atf.A = 12.5
+    atf.slack_length = 17
+    atf.insertion = (20, -10.5, 15)
+    model.contacts["lateral"].first.centre = [0, -1.25, 10]
+    model.load.steps = 11
+    model.load.moment_max = 3
+    assert (atf.A, atf.slack_length, atf.slack_kind) == (12.5, 17, "slack_length")
+    assert list(atf.insertion) == [20, -10.5, 15]
+    assert model.load.steps == 11
+    xml = model.to_xml()
+    assert 'A="12.5"' in xml and 'slack_length="17"' in xml and 'y="-1.25"' in xml and 'steps="11"' in xml
+    again = ap.model_from_string(xml)
+    assert again.ligaments["ATF"].insertion[1] == -10.5
+
+
+def test_parameter_names_are_generic(model):
+    atf = model.ligaments["ATF"]
+    params = atf.parameters()
+    assert {"A", "B", "slack_length", "slack_factor", "origin", "insertion"} <= set(params)
+    assert "A" in dir(atf)
+
+
+def test_edits_change_the_result_as_a_fresh_model_does(model):
+    base = model.solve()
+    atf = model.ligaments["ATF"]
+    atf.slack_length = atf.slack_length * 0.98  # 2 % shortening
+    edited = model.solve()
+    assert not np.array_equal(base.dtheta_deg, edited.dtheta_deg)
+    # the lateral ligament shortened: it is prestrained at the reference pose and pulls harder
+    assert edited.ATF_force_N[0] != base.ATF_force_N[0]
+    fresh = ap.model_from_string(model.to_xml()).solve()
+    for c in edited.columns:
+        assert np.array_equal(np.asarray(edited[c]), np.asarray(fresh[c]), equal_nan=True) \
+            if c not in ("solver", "reason", "last_path") else edited[c] == fresh[c], c
+    # and a change of geometry and of the load
+    model.contacts["medial"].second.radius = 20.5
+    model.load.moment_max = 3
+    again = model.solve()
+    assert again.moment_Nm[-1] == 3
+    assert not np.array_equal(again.dtheta_deg, edited.dtheta_deg)
+
+
+def test_copy_is_independent(model):
+    other = model.copy()
+    other.ligaments["CF"].A = 20
+    assert model.ligaments["CF"].A == 13 and other.ligaments["CF"].A == 20
