@@ -84,9 +84,9 @@ void setLoadValue(Load& load, const std::string& name, const py::object& v) {
 
 const std::vector<std::string> kLoadNames = {"moment_min", "moment_max", "steps", "axis", "moment", "force"};
 
+// The integer settings.
 template <typename Settings>
-auto& solverField(Settings& s, const std::string& name, bool& is_int) {
-    is_int = true;
+auto& solverField(Settings& s, const std::string& name) {
     if (name == "newton_iterations") return s.max_newton_iterations;
     if (name == "assembler_iterations") return s.max_assembler_iterations;
     if (name == "ipopt_iterations") return s.max_ipopt_iterations;
@@ -96,8 +96,7 @@ auto& solverField(Settings& s, const std::string& name, bool& is_int) {
 
 py::object solverValue(const SolverSettings& s, const std::string& name) {
     if (name == "tolerance") return py::float_(s.tolerance);
-    bool is_int;
-    return py::int_(solverField(s, name, is_int));
+    return py::int_(solverField(s, name));
 }
 
 void setSolverValue(SolverSettings& s, const std::string& name, const py::object& v) {
@@ -105,8 +104,7 @@ void setSolverValue(SolverSettings& s, const std::string& name, const py::object
         s.tolerance = v.cast<double>();
         return;
     }
-    bool is_int;
-    solverField(s, name, is_int) = v.cast<int>();
+    solverField(s, name) = v.cast<int>();
 }
 
 const std::vector<std::string> kSolverNames = {"tolerance", "newton_iterations", "assembler_iterations",

@@ -4,6 +4,7 @@
 // raises KeyboardInterrupt (ankle_prestrain/study.py).
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "app/study/allocator_tuning.h"

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Model.solve() from Python against the same work in C++: the reference planar model's
+whole 51-step curve (tests/benchmarks/bench_statics, BM_WholeCurve), and the curve with its
+response table (tests/benchmarks/bench_response_table), which is what Model.solve() returns.
+Prints the median times and the overhead. Not a test: timing depends on the machine's load.
+
+usage: PYTHONPATH=build/python python3 python/bench_solve.py [--build build] [--rounds 15]
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import time
+
+import ankle_prestrain as ap
+
+
+def cxx_median_us(executable, name, repetitions):
+    run = subprocess.run([executable, f"--benchmark_filter=^{name}$", "--benchmark_format=json",
+                          f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"],
+                         capture_output=True, text=True, check=True)
+    for b in json.loads(run.stdout)["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            assert b["time_unit"] == "us"
+            return b["real_time"]
+    raise RuntimeError(f"no median for {name}")
+
+
+def python_median_us(model, rounds, calls):
+    model.solve()  # builds the Simbody system once, as the C++ benchmarks do before timing
+    per_call = []
+    for _ in range(rounds):
+        start = time.perf_counter()
+        for _ in range(calls):
+            model.solve()
+        per_call.append((time.perf_counter() - start) / calls * 1e6)
+    return statistics.median(per_call)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--build", default="build", help="the build directory (for the C++ benchmarks)")
+    parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--calls", type=int, default=200, help="solves per round")
+    args = parser.parse_args()
+    benchmarks = os.path.join(args.build, "tests", "benchmarks")
+    model = ap.load_model()
+    # interleaved, so that a change in the machine's load hits both
+    sweep_us, table_us, python_us = [], [], []
+    for _ in range(3):
+        sweep_us.append(cxx_median_us(os.path.join(benchmarks, "bench_statics"), "BM_WholeCurve", args.rounds))
+        table_us.append(cxx_median_us(os.path.join(benchmarks, "bench_response_table"), "BM_WholeCurveAndTable",
+                                      args.rounds))
+        python_us.append(python_median_us(model, args.rounds, args.calls))
+    sweep, table, python = (statistics.median(v) for v in (sweep_us, table_us, python_us))
+    print(f"C++ solveSweep (BM_WholeCurve):                     {sweep:8.1f} us")
+    print(f"C++ solveSweep + responseTable (BM_WholeCurveAndTable): {table:8.1f} us")
+    print(f"Python Model.solve():                              {python:8.1f} us")
+    print(f"overhead of Model.solve(): {100 * (python / sweep - 1):+.1f} % over the sweep, "
+          f"{100 * (python / table - 1):+.1f} % over the sweep with its table")
+
+
+if __name__ == "__main__":
+    main()
