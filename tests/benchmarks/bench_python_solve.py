@@ -4,7 +4,7 @@ whole 51-step curve (tests/benchmarks/bench_statics, BM_WholeCurve), and the cur
 response table (tests/benchmarks/bench_response_table), which is what Model.solve() returns.
 Prints the median times and the overhead. Not a test: timing depends on the machine's load.
 
-usage: PYTHONPATH=build/python python3 python/bench_solve.py [--build build] [--rounds 15]
+usage: PYTHONPATH=build/python python3 tests/benchmarks/bench_python_solve.py [--build build] [--rounds 15]
 """
 import argparse
 import json
@@ -23,19 +23,20 @@ def cxx_median_us(executable, name, repetitions):
     for b in json.loads(run.stdout)["benchmarks"]:
         if b.get("aggregate_name") == "median":
             assert b["time_unit"] == "us"
-            return b["real_time"]
+            return b["real_time"], b["cpu_time"]
     raise RuntimeError(f"no median for {name}")
 
 
 def python_median_us(model, rounds, calls):
     model.solve()  # builds the Simbody system once, as the C++ benchmarks do before timing
-    per_call = []
+    wall, cpu = [], []
     for _ in range(rounds):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         for _ in range(calls):
             model.solve()
-        per_call.append((time.perf_counter() - start) / calls * 1e6)
-    return statistics.median(per_call)
+        wall.append((time.perf_counter() - start) / calls * 1e6)
+        cpu.append((time.process_time() - start_cpu) / calls * 1e6)
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def main():
@@ -53,12 +54,15 @@ def main():
         table_us.append(cxx_median_us(os.path.join(benchmarks, "bench_response_table"), "BM_WholeCurveAndTable",
                                       args.rounds))
         python_us.append(python_median_us(model, args.rounds, args.calls))
-    sweep, table, python = (statistics.median(v) for v in (sweep_us, table_us, python_us))
-    print(f"C++ solveSweep (BM_WholeCurve):                     {sweep:8.1f} us")
-    print(f"C++ solveSweep + responseTable (BM_WholeCurveAndTable): {table:8.1f} us")
-    print(f"Python Model.solve():                              {python:8.1f} us")
-    print(f"overhead of Model.solve(): {100 * (python / sweep - 1):+.1f} % over the sweep, "
-          f"{100 * (python / table - 1):+.1f} % over the sweep with its table")
+    # wall and CPU time: on a loaded machine the CPU time is the steadier figure
+    for clock, k in (("wall", 0), ("CPU", 1)):
+        sweep, table, python = (statistics.median(t[k] for t in v) for v in (sweep_us, table_us, python_us))
+        print(f"{clock} time per curve, median of {len(sweep_us)} x {args.rounds} rounds:")
+        print(f"  C++ solveSweep (BM_WholeCurve):                         {sweep:8.1f} us")
+        print(f"  C++ solveSweep + responseTable (BM_WholeCurveAndTable): {table:8.1f} us")
+        print(f"  Python Model.solve():                                   {python:8.1f} us")
+        print(f"  Model.solve() over the sweep: {100 * (python / sweep - 1):+.1f} %, "
+              f"over the sweep with its table: {100 * (python / table - 1):+.1f} %")
 
 
 if __name__ == "__main__":
