@@ -86,8 +86,8 @@ def test_edits_change_the_result_as_a_fresh_model_does(model):
     atf.slack_length = atf.slack_length * 0.98  # 2 % shortening
     edited = model.solve()
     assert not np.array_equal(base.dtheta_deg, edited.dtheta_deg)
-    # the lateral ligament shortened: it is prestrained at the reference pose and pulls harder
-    assert edited.ATF_force_N[0] != base.ATF_force_N[0]
+    # the shortened ligament is strained at the new rest location (it was just slack before)
+    assert base.rest["ATF_strain"] <= 1e-9 < edited.rest["ATF_strain"]
     fresh = ap.model_from_string(model.to_xml()).solve()
     for c in edited.columns:
         assert np.array_equal(np.asarray(edited[c]), np.asarray(fresh[c]), equal_nan=True) \

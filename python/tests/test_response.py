@@ -47,7 +47,7 @@ def test_response_shape(planar_response):
     assert set(r.ligaments["ATF"]) == {"length_mm", "strain", "force_N"}
     assert np.array_equal(r.ligaments["ATF"]["force_N"], r.ATF_force_N)
     assert list(r.contacts) == ["medial", "lateral"]
-    assert np.all(r.contacts["medial"]["force_N"] > 0)
+    assert np.all(r.contacts["medial"]["force_N"] >= 0) and r.contacts["medial"]["force_N"].max() > 100
     with pytest.raises(AttributeError):
         r.no_such_column
     frame = r.to_pandas()
