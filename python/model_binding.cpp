@@ -218,12 +218,18 @@ void bindModel(py::module_& m) {
         })
         .def("to_xml", [](const ModelHandle& h) { return writeModelString(h.description()); })
         .def("solve", [](ModelHandle& h) {
-            ResponseTable table;
+            py::gil_scoped_release release;
+            return h.solve();
+        });
+
+    py::class_<SolvedSweep, std::shared_ptr<SolvedSweep>>(m, "SolvedSweep")
+        .def("table", [](SolvedSweep& solved) {
+            const ResponseTable* table;
             {
                 py::gil_scoped_release release;
-                table = h.solve();
+                table = &solved.table();
             }
-            return responseArrays(table);
+            return responseArrays(*table);
         });
 
     m.def("load_model", [](const std::string& path) { return ModelHandle(loadModel(path)); }, py::arg("path"),

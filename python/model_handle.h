@@ -1,18 +1,39 @@
 // A model as Python holds it: the validated description, edited only through edit() (which
-// re-validates and keeps the old description on bad input), and the Simbody system built
+// re-validates and keeps the old description on bad input), and the Simbody systems built
 // from it, kept between solves and reset when the description changed.
 #pragma once
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include "app/response_table.h"
 #include "description/description.h"
 #include "description/validate.h"
 #include "model/ankle_system.h"
+#include "model/load_sweep.h"
 
 namespace ankle::python {
+
+// A solved sweep and the system it was solved on, which it keeps to itself until its
+// response table is made: Model.solve() costs the sweep, the table is made when the
+// Response is first read (app/response_table.cpp needs the system at each pose).
+class SolvedSweep {
+public:
+    SolvedSweep(std::shared_ptr<AnkleSystem> system, SweepResult sweep)
+        : system_(std::move(system)), sweep_(std::move(sweep)) {}
+
+    // Made once, then the system is let go. Safe to call without the GIL.
+    const ResponseTable& table();
+
+private:
+    std::mutex mutex_;
+    std::shared_ptr<AnkleSystem> system_;
+    SweepResult sweep_;
+    std::optional<ResponseTable> table_;
+};
 
 class ModelHandle {
 public:
@@ -34,18 +55,22 @@ public:
         change(next);
         validateModel(next);
         model_ = std::move(next);
-        changed_ = true;
+        ++version_;
     }
 
-    // The rest location and the load sweep, as `ankle solve` tabulates them. Safe to call
+    // The rest location and the load sweep, as `ankle solve` computes them. Safe to call
     // without the GIL; calls on one model are serialised.
-    ResponseTable solve();
+    std::shared_ptr<SolvedSweep> solve();
 
 private:
+    struct CachedSystem {
+        std::shared_ptr<AnkleSystem> system;  // shared with a SolvedSweep until its table is made
+        long version = 0;                     // of the description it was built or reset for
+    };
     mutable std::mutex mutex_;
     ModelDescription model_;
-    std::unique_ptr<AnkleSystem> system_;
-    bool changed_ = false;
+    long version_ = 0;
+    std::vector<CachedSystem> systems_;
 };
 
 }  // namespace ankle::python

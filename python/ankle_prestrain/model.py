@@ -221,7 +221,8 @@ class Model:
         return Solver(self._core)
 
     def solve(self):
-        """The rest location and the load sweep: a Response (the GIL is released meanwhile)."""
+        """The rest location and the load sweep: a Response (the GIL is released meanwhile).
+        The per-step table (element values at each pose) is made when the Response is first read."""
         return Response(self._core.solve())
 
     def to_xml(self):

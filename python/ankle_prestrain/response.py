@@ -15,21 +15,35 @@ class Response:
     element's arrays by name (`response.ligaments["ATF"]["force_N"]`).
     """
 
-    def __init__(self, data):
-        self.columns = list(data["columns"])
-        self.rest = data["rest"]
+    def __init__(self, solved):
+        self._solved = solved  # the sweep; its table is made when first read
+
+    @functools.cached_property
+    def _table(self):
+        data = self._solved.table()
+        self._solved = None
         numbers = data["numbers"]
         numbers.flags.writeable = False
-        self._numbers = numbers
-        self._texts = data["texts"]
-        self._index = {c: i for i, c in enumerate(self.columns)}
+        columns = list(data["columns"])
+        return columns, data["rest"], numbers, data["texts"], {c: i for i, c in enumerate(columns)}
+
+    @property
+    def columns(self):
+        """The response.csv columns, in order."""
+        return self._table[0]
+
+    @property
+    def rest(self):
+        """The rest location's row (M = 0 from the reference pose), as a dict."""
+        return self._table[1]
 
     def __getitem__(self, column):
-        text = self._texts.get(column)
+        _, _, numbers, texts, index = self._table
+        text = texts.get(column)
         if text is not None:
             return text
         try:
-            return self._numbers[:, self._index[column]]
+            return numbers[:, index[column]]
         except KeyError:
             raise KeyError(f"no column '{column}' (columns: {', '.join(self.columns)})") from None
 
@@ -42,7 +56,7 @@ class Response:
             raise AttributeError(str(e)) from None
 
     def __len__(self):
-        return self._numbers.shape[0]
+        return self._table[2].shape[0]
 
     def __dir__(self):
         return sorted(set(super().__dir__()) | set(self.columns))

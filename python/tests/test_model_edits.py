@@ -104,3 +104,18 @@ def test_copy_is_independent(model):
     other = model.copy()
     other.ligaments["CF"].A = 20
     assert model.ligaments["CF"].A == 13 and other.ligaments["CF"].A == 20
+
+
+def test_unread_responses_keep_their_model(model):
+    # Model.solve() makes the per-step table when the Response is first read: a response
+    # still unread when the model changes and is solved again keeps the model it was solved for.
+    first = model.solve()
+    model.ligaments["ATF"].A = 20
+    second = model.solve()
+    model.ligaments["ATF"].A = 10
+    third = model.solve()
+    assert np.array_equal(first.ATF_force_N, third.ATF_force_N, equal_nan=True)
+    assert not np.array_equal(first.ATF_force_N, second.ATF_force_N, equal_nan=True)
+    fresh = ap.load_model(model.source_file)
+    fresh.ligaments["ATF"].A = 20
+    assert np.array_equal(second.dtheta_deg, fresh.solve().dtheta_deg)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Model.solve() from Python against the same work in C++: the reference planar model's
-whole 51-step curve (tests/benchmarks/bench_statics, BM_WholeCurve), and the curve with its
-response table (tests/benchmarks/bench_response_table), which is what Model.solve() returns.
-Prints the median times and the overhead. Not a test: timing depends on the machine's load.
+"""Model.solve() from Python against the same work in C++, on the reference planar model:
+Model.solve() against the whole 51-step curve (tests/benchmarks/bench_statics,
+BM_WholeCurve), and Model.solve() with its Response read (which makes the per-step table)
+against the curve and its response table (tests/benchmarks/bench_response_table).
+Prints the median times and the overheads. Not a test: timing depends on the machine's load.
 
 usage: PYTHONPATH=build/python python3 tests/benchmarks/bench_python_solve.py [--build build] [--rounds 15]
 """
@@ -27,13 +28,15 @@ def cxx_median_us(executable, name, repetitions):
     raise RuntimeError(f"no median for {name}")
 
 
-def python_median_us(model, rounds, calls):
-    model.solve()  # builds the Simbody system once, as the C++ benchmarks do before timing
+def python_median_us(model, rounds, calls, read):
+    model.solve().dtheta_deg  # builds the Simbody systems once, as the C++ benchmarks do before timing
     wall, cpu = [], []
     for _ in range(rounds):
         start, start_cpu = time.perf_counter(), time.process_time()
         for _ in range(calls):
-            model.solve()
+            r = model.solve()
+            if read:
+                r.dtheta_deg
         wall.append((time.perf_counter() - start) / calls * 1e6)
         cpu.append((time.process_time() - start_cpu) / calls * 1e6)
     return statistics.median(wall), statistics.median(cpu)
@@ -48,21 +51,24 @@ def main():
     benchmarks = os.path.join(args.build, "tests", "benchmarks")
     model = ap.load_model()
     # interleaved, so that a change in the machine's load hits both
-    sweep_us, table_us, python_us = [], [], []
+    sweep_us, table_us, solve_us, read_us = [], [], [], []
     for _ in range(3):
         sweep_us.append(cxx_median_us(os.path.join(benchmarks, "bench_statics"), "BM_WholeCurve", args.rounds))
         table_us.append(cxx_median_us(os.path.join(benchmarks, "bench_response_table"), "BM_WholeCurveAndTable",
                                       args.rounds))
-        python_us.append(python_median_us(model, args.rounds, args.calls))
+        solve_us.append(python_median_us(model, args.rounds, args.calls, read=False))
+        read_us.append(python_median_us(model, args.rounds, args.calls, read=True))
     # wall and CPU time: on a loaded machine the CPU time is the steadier figure
     for clock, k in (("wall", 0), ("CPU", 1)):
-        sweep, table, python = (statistics.median(t[k] for t in v) for v in (sweep_us, table_us, python_us))
+        sweep, table, solve, read = (statistics.median(t[k] for t in v)
+                                     for v in (sweep_us, table_us, solve_us, read_us))
         print(f"{clock} time per curve, median of {len(sweep_us)} x {args.rounds} rounds:")
         print(f"  C++ solveSweep (BM_WholeCurve):                         {sweep:8.1f} us")
+        print(f"  Python Model.solve():                                   {solve:8.1f} us  "
+              f"({100 * (solve / sweep - 1):+.1f} %)")
         print(f"  C++ solveSweep + responseTable (BM_WholeCurveAndTable): {table:8.1f} us")
-        print(f"  Python Model.solve():                                   {python:8.1f} us")
-        print(f"  Model.solve() over the sweep: {100 * (python / sweep - 1):+.1f} %, "
-              f"over the sweep with its table: {100 * (python / table - 1):+.1f} %")
+        print(f"  Python Model.solve().dtheta_deg:                        {read:8.1f} us  "
+              f"({100 * (read / table - 1):+.1f} %)")
 
 
 if __name__ == "__main__":
