@@ -1,6 +1,7 @@
 """run_study(): a small study's summary and records, bad input, and Ctrl-C."""
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -54,7 +55,11 @@ def test_study_file_and_bad_input(source_dir, tmp_path):
 
 def test_default_output_directory():
     study = ap.run_study(models=1, threads=1, progress=False)
-    assert os.path.isdir(study.directory) and study.summary["candidates"] == 4
+    try:
+        assert os.path.basename(study.directory).startswith("ankle_study_")
+        assert study.summary["candidates"] == 4
+    finally:
+        shutil.rmtree(study.directory)
 
 
 def child_environment():
