@@ -45,3 +45,16 @@ install(FILES ${PROJECT_BINARY_DIR}/ankle_prestrainConfig.cmake ${PROJECT_BINARY
 file(GLOB ANKLE_REFERENCE_MODELS ${PROJECT_SOURCE_DIR}/xml/*.xml)
 install(FILES ${ANKLE_REFERENCE_MODELS} ${PROJECT_SOURCE_DIR}/xml/README.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/ankle_prestrain)
+
+# The package test: `cmake --install` into a fresh prefix, then the consumer project
+# tests/package_consumer/ built against it with find_package(ankle_prestrain), and the
+# installed Python module imported from there. Not with the sanitizers: the installed static
+# libraries would need them in the consumer too.
+if(BUILD_TESTING AND NOT ANKLE_SANITIZE)
+  add_test(NAME package_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/package_consumer
+                   $<$<BOOL:${ANKLE_PYTHON}>:-DPYTHON=${Python3_EXECUTABLE}>
+                   -P ${PROJECT_SOURCE_DIR}/tests/package_consumer/run_consumer_test.cmake)
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 900)
+endif()

@@ -34,13 +34,3 @@ else()
 endif()
 ankle_test(test_free_joint test_free_joint.cpp)
 ankle_test(test_xml_input test_xml_input.cpp)
-# The installable package (issue 11): `cmake --install` into a fresh prefix, then a consumer
-# project built against it with find_package(ankle_prestrain). Not with the sanitizers: the
-# installed static libraries would need them in the consumer too.
-if(NOT ANKLE_SANITIZE)
-  add_test(NAME package_consumer
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-                   $<$<BOOL:${ANKLE_PYTHON}>:-DPYTHON=${Python3_EXECUTABLE}> -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_consumer_test.cmake)
-  set_tests_properties(package_consumer PROPERTIES TIMEOUT 900)
-endif()
