@@ -174,6 +174,10 @@ void bindModel(py::module_& m) {
             const ModelDescription d = h.description();
             return slackKindName(ligamentNamed(d, ligament));
         })
+        .def("law", [](const ModelHandle& h, const std::string& ligament) {
+            const ModelDescription d = h.description();
+            return lawName(ligamentNamed(d, ligament));
+        })
         .def("attachment", [](const ModelHandle& h, const std::string& ligament, const std::string& end) {
             const ModelDescription d = h.description();
             return toArray(attachmentOf(ligamentNamed(d, ligament), end).point_mm);

@@ -63,11 +63,13 @@ class _Named:
 
 
 class Ligament(_Named):
-    """A ligament: its law's parameters (`A`, `B`, ...), `slack_length` [mm] and `slack_factor`,
-    `origin` and `insertion` [mm]. Setting one re-validates the model (InputError)."""
+    """A ligament: its `law` and the law's parameters by name (`A`, `B` of the exponential law,
+    `stiffness`, `transition_strain` of blankevoort, ...), the slack as `slack_length` [mm],
+    `slack_factor` or `reference_strain` (each readable; setting one makes it the ligament's
+    slack kind), `origin` and `insertion` [mm]. Setting one re-validates the model (InputError)."""
 
     __slots__ = ("name",)
-    _fixed = ("name", "slack_kind", "origin_body", "insertion_body")
+    _fixed = ("name", "law", "slack_kind", "origin_body", "insertion_body")
     _ends = ("origin", "insertion")
 
     def __init__(self, core, name):
@@ -82,6 +84,8 @@ class Ligament(_Named):
             return self._core.attachment(self.name, name)
         if name == "slack_kind":
             return self._core.slack_kind(self.name)
+        if name == "law":
+            return self._core.law(self.name)
         if name.endswith("_body") and name[:-5] in self._ends:
             return self._core.attachment_body(self.name, name[:-5])
         return self._core.ligament_parameter(self.name, name)
