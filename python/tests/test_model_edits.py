@@ -119,3 +119,28 @@ def test_unread_responses_keep_their_model(model):
     fresh = ap.load_model(model.source_file)
     fresh.ligaments["ATF"].A = 20
     assert np.array_equal(second.dtheta_deg, fresh.solve().dtheta_deg)
+
+
+def test_other_laws_parameters_by_name(model):
+    # A law of the registry the binding does not name: its parameters by their spec's names.
+    xml = model.to_xml()
+    start = xml.index('<ligament name="CF"')
+    end = xml.index(">", start)
+    blank = '<ligament name="CF" law="blankevoort" stiffness="300" slack_factor="1"'
+    other = ap.model_from_string(xml[:start] + blank + xml[end:], "blankevoort.xml")
+    lig = other.ligaments["CF"]
+    assert lig.law == "blankevoort"
+    assert lig.stiffness == 300 and lig.transition_strain == 0.06  # the spec's default
+    assert {"stiffness", "transition_strain", "slack_factor", "slack_length", "reference_strain"} <= set(dir(lig))
+    before = other.solve().dtheta_deg
+    lig.stiffness = 600
+    lig.reference_strain = 0.02
+    assert lig.slack_kind == "reference_strain"
+    assert lig.slack_length == pytest.approx(np.hypot(10, 26) / 1.02)  # CF's reference length, x-y plane
+    assert not np.array_equal(before, other.solve().dtheta_deg)
+    with pytest.raises(ap.InputError, match=r"blankevoort\.xml:\d+: ligament 'CF' stiffness \[N\] must be"):
+        lig.stiffness = -1
+    with pytest.raises(AttributeError):
+        lig.A = 3  # not a parameter of blankevoort
+    again = ap.model_from_string(other.to_xml())
+    assert again.ligaments["CF"].stiffness == 600
