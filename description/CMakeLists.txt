@@ -10,7 +10,7 @@ add_library(ankle_description
   laws/exponential_law.cpp
   laws/blankevoort_law.cpp
 )
-target_include_directories(ankle_description PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ankle_description PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
 target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
 # The prestrain approach kinds (description/approaches/), one file each, and their registry.
 target_sources(ankle_description PRIVATE approach_kinds.cpp approaches/slack_factor_approach.cpp
