@@ -96,6 +96,7 @@ ResponseTable responseTable(AnkleSystem& system, const SweepResult& sweep) {
     t.rest = rowFor(system, 0.0, sweep.rest, 0, rest_theta);
     for (const SweepPoint& p : sweep.points)
         t.points.push_back(rowFor(system, p.moment_Nm, p.equilibrium, p.subdivisions, rest_theta));
+    t.neutral_zone = sweep.zone.ranges;
     return t;
 }
 
@@ -118,6 +119,12 @@ std::string responseJson(const ResponseTable& t, const ModelDescription& model) 
         .field("residual", "N + N*mm").field("angle", "deg").endObject();
     w.key("rest");
     writeJsonRow(w, t.columns, t.rest);
+    // The no-load equilibria about the rest: both ends equal when the rest is unique.
+    w.key("neutral_zone").beginObject();
+    for (const ZoneRange& r : t.neutral_zone) {
+        w.key(r.name).beginArray().value(r.lo).value(r.hi).endArray();
+    }
+    w.endObject();
     w.key("points").beginArray();
     for (const auto& row : t.points) writeJsonRow(w, t.columns, row);
     w.endArray();

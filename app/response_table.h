@@ -22,6 +22,7 @@ struct ResponseTable {
     std::vector<std::string> columns;
     std::vector<Cell> rest;
     std::vector<std::vector<Cell>> points;
+    std::vector<ZoneRange> neutral_zone;  // per coordinate, θ as in the theta_deg column
 };
 
 // Element values come from the system's Simbody force elements at each solved pose.

@@ -44,6 +44,17 @@ void printFailures(const SweepResult& sweep) {
     }
 }
 
+// The neutral zone: the range of every coordinate over the no-load equilibria.
+void printZone(const NeutralZone& zone) {
+    if (!zone.exists) {
+        std::printf("neutral zone: none (the rest is unique)\n");
+        return;
+    }
+    std::printf("neutral zone (no ligament taut, no contact touching; the rest is its pose nearest the reference pose):\n");
+    for (const ZoneRange& r : zone.ranges)
+        std::printf("  %-22s %12.4f to %12.4f  (width %.4f)\n", r.name.c_str(), r.lo, r.hi, r.hi - r.lo);
+}
+
 void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     const Equilibrium& rest = sweep.rest;
     const JointAngles a = jointAngles(rest.pose);
@@ -51,6 +62,7 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n",
                 a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
                 rest.solved ? "solved" : reasonName(rest.reason));
+    if (sweep.rest.solved) printZone(sweep.zone);
     // A free joint also shows the coupled motions (from the rest location, but z).
     const bool spatial = model.joint.type == JointType::Free;
     std::printf("%10s %12s %10s %10s %10s %10s", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual", "solver");

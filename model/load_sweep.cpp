@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "model/rest_location.h"
+
 namespace ankle {
 
 bool SweepResult::complete() const {
@@ -19,6 +21,11 @@ class Continuation {
 public:
     Continuation(AnkleSystem& system, const SolverSettings& settings)
         : solver_(system, settings), settings_(settings) {}
+
+    RestLocation rest(const Pose& start, int& solves) {
+        ++solves;
+        return solveRest(solver_, start);
+    }
 
     Equilibrium solveFrom(const Pose& start, double M, int& solves) {
         ++solves;
@@ -67,7 +74,9 @@ private:
 SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings) {
     Continuation c(system, settings);
     SweepResult out;
-    out.rest = c.solveFrom(Pose{}, 0.0, out.solves_);
+    RestLocation rest = c.rest(Pose{}, out.solves_);
+    out.rest = std::move(rest.equilibrium);
+    out.zone = std::move(rest.zone);
     out.points.resize(load.steps);
     for (int i = 0; i < load.steps; ++i) out.points[i].moment_Nm = load.momentAt(i);
     if (!out.rest.solved) {
@@ -77,12 +86,20 @@ SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettin
         }
         return out;
     }
-    // Up from the rest through the moments ≥ 0, then down through those < 0.
+    // Up from the rest through the moments ≥ 0, then down through those < 0. A moment of
+    // either sign, however small, carries the segment to that end of the neutral zone, so
+    // each chain starts there; the step at M = 0 is the rest itself.
+    const ZoneRange* flexion = out.zone.range("theta_deg");
+    const bool up_is_hi = load.sweep_axis.z() >= 0;
     auto chain = [&](int first, int last, int dir) {
-        Pose pose = out.rest.pose;
+        Pose pose = (dir > 0) == up_is_hi ? flexion->hi_pose : flexion->lo_pose;
         double M = 0;
         for (int i = first; i != last; i += dir) {
             SweepPoint& p = out.points[i];
+            if (p.moment_Nm == 0) {
+                p.equilibrium = out.rest;
+                continue;
+            }
             p.equilibrium = c.step(pose, M, p.moment_Nm, 0, p.subdivisions, out.solves_);
             if (p.equilibrium.solved) {
                 pose = p.equilibrium.pose;

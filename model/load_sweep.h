@@ -1,5 +1,7 @@
-// The load sweep by continuation: the rest location (M = 0) from the reference pose,
-// then from the rest up to the largest and down to the smallest moment, each step
+// The load sweep by continuation: the rest location (M = 0) from the reference pose
+// (model/rest_location.h), then from the rest up to the largest and down to the smallest
+// moment — from the neutral zone's upper or lower flexion end, where the response to a
+// vanishing moment of either sign lies — each step
 // starting from the last solution with a tangent predictor; a failed step is retried
 // with the load step halved (up to the settings' subdivisions) before it is declared failed.
 #pragma once
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "description/description.h"
+#include "model/neutral_zone.h"
 #include "model/statics.h"
 
 namespace ankle {
@@ -18,7 +21,8 @@ struct SweepPoint {
 };
 
 struct SweepResult {
-    Equilibrium rest;                // M = 0, from the reference pose
+    Equilibrium rest;                // M = 0, from the reference pose, by the rest rule
+    NeutralZone zone;                // the no-load equilibria about the rest (zero-width if unique)
     std::vector<SweepPoint> points;  // in the order of the load steps (ascending moment)
     bool complete() const;           // the rest and every point solved
     int solves() const;              // equilibria computed, subdivisions included

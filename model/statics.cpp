@@ -26,6 +26,7 @@ const char* reasonName(FailureReason reason) {
         case FailureReason::NoConvergence: return "no_convergence";
         case FailureReason::Dislocation: return "dislocation";
         case FailureReason::Unstable: return "unstable";
+        case FailureReason::Neutral: return "neutral";
         case FailureReason::NonFinite: return "non_finite";
         case FailureReason::None: break;
     }

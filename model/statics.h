@@ -27,6 +27,7 @@ enum class FailureReason {
     NoConvergence,  // no path reached the tolerance within its iteration limit
     Dislocation,    // every contact lost: nothing holds the segment
     Unstable,       // the equilibrium found has a negative stiffness eigenvalue
+    Neutral,        // zero stiffness: the no-load equilibria form a set (model/neutral_zone.h)
     NonFinite       // a load or position became NaN or infinite
 };
 const char* reasonName(FailureReason reason);

@@ -9,6 +9,7 @@ ankle_test(test_model_reader test_model_reader.cpp)
 ankle_test(test_force_laws test_force_laws.cpp)
 ankle_test(test_joint_forces test_joint_forces.cpp)
 ankle_test(test_statics test_statics.cpp)
+ankle_test(test_neutral_zone test_neutral_zone.cpp)
 ankle_test(test_response_table test_response_table.cpp)
 ankle_test(test_study_report test_study_report.cpp)
 # The prestrain study (issue 3).

@@ -1,0 +1,371 @@
+#include "model/neutral_zone.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+
+#include "model/pose_angles.h"
+
+namespace ankle {
+
+double NeutralZone::width(const std::string& name) const {
+    const ZoneRange* r = range(name);
+    return r ? r->hi - r->lo : 0;
+}
+
+const ZoneRange* NeutralZone::range(const std::string& name) const {
+    for (const ZoneRange& r : ranges)
+        if (r.name == name) return &r;
+    return nullptr;
+}
+
+std::vector<std::string> zoneCoordinateNames(bool free_joint) {
+    if (!free_joint) return {"theta_deg", "x_mm", "y_mm"};
+    return {"theta_deg", "x_mm", "y_mm", "inversion_deg", "internal_rotation_deg", "z_mm"};
+}
+
+std::vector<double> zoneCoordinates(const Pose& pose, bool free_joint) {
+    const JointAngles a = jointAngles(pose);
+    if (!free_joint) return {a.flexion_deg, pose.p_mm.x(), pose.p_mm.y()};
+    return {a.flexion_deg, pose.p_mm.x(), pose.p_mm.y(), a.inversion_deg, a.internal_rotation_deg, pose.p_mm.z()};
+}
+
+bool loadFree(const JointForces& forces, double M) { return forces.externalWrench(M).isZero(0.0); }
+
+bool unloadedPose(const JointForces& forces, const Pose& pose, double tolerance_N) {
+    double sum_N = 0;
+    for (const CentralElement& e : forces.elements()) sum_N += std::abs(e.at(e.distance(pose)).tension_N);
+    return sum_N < tolerance_N;
+}
+
+NeutralZone pointZone(const Pose& rest, bool free_joint) {
+    NeutralZone z;
+    z.rest = rest;
+    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
+    const std::vector<double> c = zoneCoordinates(rest, free_joint);
+    for (size_t k = 0; k < names.size(); ++k) z.ranges.push_back(ZoneRange{names[k], c[k], c[k], rest, rest});
+    return z;
+}
+
+namespace {
+
+using Matrix36 = Eigen::Matrix<double, 3, 6>;
+using BigVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1>;
+using BigMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 7, 7>;
+
+Eigen::Matrix3d cross(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+}
+
+// A smooth constraint of Z: h = sign·(|R r0 + p − a| − limit) ≤ 0.
+struct Limit {
+    Eigen::Vector3d on_fixed_mm, on_moving_mm;
+    double sign = 1, limit_mm = 0;
+};
+
+std::vector<Limit> zoneLimits(const JointForces& forces) {
+    std::vector<Limit> out;
+    for (const CentralElement& e : forces.elements()) {
+        Limit l{e.on_fixed_mm, e.on_moving_mm, 1, 0};
+        if (e.kind == ElementKind::Ligament) {
+            l.limit_mm = e.cable.slack_mm;
+        } else {
+            l.limit_mm = e.hertz.gap_mm;
+            if (!e.hertz.ball_in_socket) l.sign = -1;  // two convex spheres touch when d < gap
+        }
+        out.push_back(l);
+    }
+    return out;
+}
+
+// A point-to-point distance and its first and second derivatives in the displacement
+// [δω; δv] of Pose::displaced (rotation about the moving origin, then translation).
+struct Distance {
+    double l_mm = 0;
+    Vector6 gradient;
+    Matrix6 hessian;
+};
+
+Distance distanceDerivatives(const Pose& pose, const Eigen::Vector3d& on_fixed, const Eigen::Vector3d& on_moving) {
+    Distance out;
+    const Eigen::Vector3d r = pose.R * on_moving;
+    const Eigen::Vector3d d = r + pose.p_mm - on_fixed;
+    out.l_mm = d.norm();
+    const Eigen::Vector3d u = d / out.l_mm;
+    out.gradient << r.cross(u), u;
+    // δx = G δ + ½ δω × (δω × r) to second order, with G = [−[r]×, I].
+    Matrix36 G;
+    G << -cross(r), Eigen::Matrix3d::Identity();
+    out.hessian = G.transpose() * (Eigen::Matrix3d::Identity() - u * u.transpose()) * G / out.l_mm;
+    out.hessian.topLeftCorner<3, 3>() +=
+        0.5 * (u * r.transpose() + r * u.transpose()) - u.dot(r) * Eigen::Matrix3d::Identity();
+    return out;
+}
+
+// The barrier problems over Z, in the joint's generalized displacements u (plus, for the
+// phase-I problem, the bound s on every constraint).
+class ZoneBarrier {
+public:
+    enum class Goal { PhaseOne, Coordinate, Distance };
+
+    ZoneBarrier(const GeneralizedLoads& loads, const Pose& start)
+        : H_(loads.motionMap()), n_(loads.dofs()), free_(!loads.forces().planar()),
+          limits_(zoneLimits(loads.forces())) {
+        for (const CentralElement& e : loads.forces().elements()) {
+            moving_points_.push_back(e.on_moving_mm);
+            start_points_.push_back(start.toFixed(e.on_moving_mm));
+        }
+    }
+
+    double maxLimit(const Pose& pose) const {
+        double m = -INFINITY;
+        for (const Limit& c : limits_) m = std::max(m, h(c, pose));
+        return m;
+    }
+    int constraints() const { return static_cast<int>(limits_.size()); }
+
+    void setGoal(Goal goal, int coordinate = 0, double sign = 1) {
+        goal_ = goal;
+        coordinate_ = coordinate;
+        sign_ = sign;
+    }
+
+    // Centres the barrier at weight t from (pose, s); false if Newton stalled.
+    bool centre(Pose& pose, double& s, double t, int& steps) const {
+        const int m = n_ + (goal_ == Goal::PhaseOne ? 1 : 0);
+        BigVector g(m);
+        BigMatrix K(m, m);
+        for (int it = 0; it < 100; ++it) {
+            double f = 0;
+            if (!evaluate(pose, s, t, f, &g, &K)) return false;
+            ++steps;
+            BigVector step;
+            double lambda = 0;
+            for (int tries = 0; tries < 30; ++tries) {
+                BigMatrix A = K;
+                A.diagonal().array() += lambda;
+                const Eigen::LLT<BigMatrix> llt(A);
+                if (llt.info() == Eigen::Success) {
+                    step = -llt.solve(g);
+                    if (step.allFinite() && g.dot(step) < 0) break;
+                }
+                lambda = lambda == 0 ? 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
+                step.resize(0);
+            }
+            if (step.size() == 0) return false;
+            const double decrement = -g.dot(step);
+            // Centred: the Newton decrement (scale-free for a barrier) is small, or below
+            // what f, which grows with t, can resolve.
+            if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
+            bool accepted = false;
+            for (double a = 1; a > 1e-14; a *= 0.5) {
+                const Pose p = displaced(pose, a * step);
+                const double trial_s = goal_ == Goal::PhaseOne ? s + a * step[n_] : s;
+                double trial_f = 0;
+                if (evaluate(p, trial_s, t, trial_f, nullptr, nullptr) && trial_f <= f - 1e-4 * a * decrement) {
+                    pose = p;
+                    s = trial_s;
+                    accepted = true;
+                    break;
+                }
+            }
+            if (!accepted) return decrement < 1e-8;  // at roundoff: as centred as it gets
+        }
+        return true;
+    }
+
+private:
+    static double h(const Limit& c, const Pose& pose) {
+        return c.sign * ((pose.toFixed(c.on_moving_mm) - c.on_fixed_mm).norm() - c.limit_mm);
+    }
+
+    Pose displaced(const Pose& pose, const BigVector& step) const {
+        return pose.displaced(H_ * step.head(n_));
+    }
+
+    double objective(const Pose& pose, double s) const {
+        switch (goal_) {
+            case Goal::PhaseOne: return s;
+            case Goal::Coordinate: return sign_ * zoneCoordinates(pose, free_)[coordinate_];
+            case Goal::Distance: {
+                double sum = 0;
+                for (size_t k = 0; k < moving_points_.size(); ++k)
+                    sum += (pose.toFixed(moving_points_[k]) - start_points_[k]).squaredNorm();
+                return sum;
+            }
+        }
+        return 0;
+    }
+
+    // f = t·objective − Σ log(a_i), a_i = s − h_i (phase I) or −h_i; false if infeasible.
+    // The sums run in the fixed 6-D displacement and are mapped to the mobilities once.
+    bool evaluate(const Pose& pose, double s, double t, double& f, BigVector* g, BigMatrix* K) const {
+        const bool phase_one = goal_ == Goal::PhaseOne;
+        f = t * objective(pose, s);
+        Vector6 g6 = Vector6::Zero(), k_us = Vector6::Zero();
+        Matrix6 K6 = Matrix6::Zero();
+        double g_s = 0, k_ss = 0;
+        for (const Limit& c : limits_) {
+            double a;
+            if (!g) {
+                a = (phase_one ? s : 0) - h(c, pose);
+                if (!(a > 0)) return false;
+                f -= std::log(a);
+                continue;
+            }
+            const Distance d = distanceDerivatives(pose, c.on_fixed_mm, c.on_moving_mm);
+            a = (phase_one ? s : 0) - c.sign * (d.l_mm - c.limit_mm);
+            if (!(a > 0)) return false;
+            f -= std::log(a);
+            // ∇a = (−sign ∇l, 1 for s); −log a has gradient −∇a/a, Hessian ∇a∇aᵀ/a² − ∇²a/a.
+            const double inv_a = 1 / a;
+            const Vector6 dh = c.sign * d.gradient;
+            g6 += dh * inv_a;
+            K6.noalias() += (inv_a * inv_a) * dh * dh.transpose();
+            K6 += (c.sign * inv_a) * d.hessian;
+            if (phase_one) {
+                g_s -= inv_a;
+                k_us -= (inv_a * inv_a) * dh;
+                k_ss += inv_a * inv_a;
+            }
+        }
+        if (g) {
+            g->head(n_) = H_.transpose() * g6;
+            K->topLeftCorner(n_, n_) = H_.transpose() * K6 * H_;
+            if (phase_one) {
+                (*g)[n_] = g_s;
+                K->col(n_).head(n_) = H_.transpose() * k_us;
+                K->row(n_).head(n_) = K->col(n_).head(n_).transpose();
+                (*K)(n_, n_) = k_ss;
+            }
+        }
+        if (!g) return std::isfinite(f);
+        switch (goal_) {
+            case Goal::PhaseOne: (*g)[n_] += t; break;
+            case Goal::Coordinate: {
+                // The clinical angles are not linear in u: a central difference (exact for
+                // θ of a planar joint and for every translation).
+                constexpr double kStep = 1e-6;
+                for (int j = 0; j < n_; ++j) {
+                    BigVector e = BigVector::Zero(n_);
+                    e[j] = kStep;
+                    (*g)[j] += t * (objective(displaced(pose, e), s) - objective(displaced(pose, -e), s)) / (2 * kStep);
+                }
+                break;
+            }
+            case Goal::Distance: {
+                Vector6 dg = Vector6::Zero();
+                Matrix6 dK = Matrix6::Zero();
+                for (size_t k = 0; k < moving_points_.size(); ++k) {
+                    const Eigen::Vector3d r = pose.R * moving_points_[k];
+                    const Eigen::Vector3d d = r + pose.p_mm - start_points_[k];
+                    Matrix36 G;
+                    G << -cross(r), Eigen::Matrix3d::Identity();
+                    dg.head<3>() += 2 * r.cross(d);
+                    dg.tail<3>() += 2 * d;
+                    dK += 2 * G.transpose() * G;
+                    dK.topLeftCorner<3, 3>() += d * r.transpose() + r * d.transpose() - 2 * d.dot(r) * Eigen::Matrix3d::Identity();
+                }
+                g->head(n_) += t * (H_.transpose() * dg);
+                K->topLeftCorner(n_, n_) += t * (H_.transpose() * dK * H_);
+                break;
+            }
+        }
+        return std::isfinite(f) && g->allFinite() && K->allFinite();
+    }
+
+    const MotionMap& H_;
+    int n_;
+    bool free_;
+    std::vector<Limit> limits_;
+    std::vector<Eigen::Vector3d> moving_points_, start_points_;
+    Goal goal_ = Goal::PhaseOne;
+    int coordinate_ = 0;
+    double sign_ = 1;
+};
+
+// Barrier weights grow by this factor; the path ends when m/t, the bound on the
+// objective's distance from its optimum, is below the gap.
+constexpr double kGrowth = 100;
+// Z has an interior when some pose keeps every constraint this far inside [mm].
+constexpr double kInteriorDepth_mm = 1e-9;
+
+bool followPath(const ZoneBarrier& b, Pose& pose, double t0, double gap, int& steps) {
+    double s = 0;
+    for (double t = t0;; t *= kGrowth) {
+        if (!b.centre(pose, s, t, steps)) return false;
+        if (b.constraints() / t < gap) return true;
+    }
+}
+
+NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start);
+
+}  // namespace
+
+NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start) {
+    const auto t0 = std::chrono::steady_clock::now();
+    NeutralZone zone = bound(loads, found, start);
+    zone.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return zone;
+}
+
+namespace {
+
+NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start) {
+    const bool free_joint = !loads.forces().planar();
+    NeutralZone zone = pointZone(found, free_joint);
+    ZoneBarrier barrier(loads, start);
+    const int m = barrier.constraints();
+
+    // Phase I: the smallest s with every h_i ≤ s, far enough to tell an interior from none.
+    Pose interior = found;
+    constexpr double kMargin_mm = 1e-3;
+    double s = std::max(0.0, barrier.maxLimit(found)) + kMargin_mm;
+    barrier.setGoal(ZoneBarrier::Goal::PhaseOne);
+    bool has_interior = false;
+    for (double t = m / kMargin_mm; t < 1e16; t *= kGrowth) {
+        if (!barrier.centre(interior, s, t, zone.newton_steps)) break;
+        if (s < 0) {
+            has_interior = true;
+            break;
+        }
+        if (s - m / t > -kInteriorDepth_mm) break;  // the minimax of the h_i is ≥ −depth
+    }
+    if (!has_interior) return zone;
+
+    zone.exists = true;
+    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
+    for (size_t k = 0; k < names.size(); ++k) {
+        ZoneRange& r = zone.ranges[k];
+        for (const double sign : {1.0, -1.0}) {
+            Pose p = interior;
+            barrier.setGoal(ZoneBarrier::Goal::Coordinate, static_cast<int>(k), sign);
+            if (!followPath(barrier, p, m / 1.0, 1e-8, zone.newton_steps)) zone.bounded = false;
+            const double value = zoneCoordinates(p, free_joint)[k];
+            if (sign > 0) {
+                r.lo = value;
+                r.lo_pose = p;
+            } else {
+                r.hi = value;
+                r.hi_pose = p;
+            }
+        }
+    }
+    // The rest rule: the start pose if it is in Z, else the nearest pose of Z to it.
+    if (barrier.maxLimit(start) <= 0) {
+        zone.rest = start;
+    } else {
+        Pose p = interior;
+        barrier.setGoal(ZoneBarrier::Goal::Distance);
+        if (!followPath(barrier, p, m / 1.0, 1e-11, zone.newton_steps)) zone.bounded = false;
+        zone.rest = p;
+    }
+    return zone;
+}
+
+}  // namespace
+
+}  // namespace ankle

@@ -1,0 +1,59 @@
+#include "model/rest_location.h"
+
+namespace ankle {
+namespace {
+
+// The equilibrium at an unloaded pose with no external load: exact, and stable.
+void certifyUnloaded(const StaticsSolver& solver, Equilibrium& e) {
+    GeneralizedState at;
+    solver.loads().at(e.pose, 0.0, at, false);
+    e.Q = at.Q;
+    e.residual = GeneralizedLoads::residualNorm(at.Q);
+    e.solved = true;
+    e.reason = FailureReason::None;
+    e.detail.clear();
+    e.min_eigenvalue = e.max_eigenvalue = 0;  // nothing is loaded, so nothing is stiff
+}
+
+}  // namespace
+
+RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
+    const JointForces& forces = solver.loads().forces();
+    const double tolerance = solver.settings().tolerance;
+    const bool free_joint = !forces.planar();
+    RestLocation out;
+    const bool load_free = loadFree(forces, 0.0);
+    bool unloaded = false;
+    if (load_free) {
+        // Newton alone finds a no-load pose when there is one nearby; no other path is
+        // needed to confirm it.
+        out.equilibrium = solver.newton(start, 0.0, solver.settings().max_newton_iterations);
+        unloaded = out.equilibrium.solved && unloadedPose(forces, out.equilibrium.pose, tolerance);
+    }
+    if (!unloaded) {
+        out.equilibrium = solver.solve(start, 0.0);
+        const Equilibrium& e = out.equilibrium;
+        // An unloaded pose that the solver called unstable (roundoff of a zero stiffness) is neutral.
+        unloaded = load_free && (e.solved || e.reason == FailureReason::Unstable) &&
+                   unloadedPose(forces, e.pose, tolerance);
+        if (!unloaded && !e.solved) return out;
+    }
+    if (!unloaded) {
+        out.zone = pointZone(out.equilibrium.pose, free_joint);
+        return out;
+    }
+    const int iterations = out.equilibrium.iterations;
+    out.zone = neutralZone(solver.loads(), out.equilibrium.pose, start);
+    if (!out.zone.bounded) {
+        out.equilibrium.solved = false;
+        out.equilibrium.reason = FailureReason::Neutral;
+        out.equilibrium.detail = "the no-load equilibria form a set whose bounds did not converge";
+        return out;
+    }
+    out.equilibrium.pose = out.zone.rest;
+    certifyUnloaded(solver, out.equilibrium);
+    out.equilibrium.iterations = iterations;
+    return out;
+}
+
+}  // namespace ankle
