@@ -59,6 +59,8 @@ int runBench(const BenchArgs& a) {
     std::printf("thread time [s]: generate %.3f, system reset/build %.3f (%d built), reference sweeps %.2f, "
                 "approach sweeps %.2f\n",
                 t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
+    std::printf("neutral zones: %d variants, bounded in %.3f s (%.1f %% of the sweeps' thread time)\n", t.zones,
+                t.zone_s, 100.0 * t.zone_s / std::max(1e-12, t.reference_s + t.approaches_s));
     std::printf("points solved by: newton %d, assembler %d, ipopt %d; sweeps with halved steps %d\n", paths.newton,
                 paths.assembler, paths.ipopt, halved_sweeps);
     const double typical_ms = t.candidates > t.slow_candidates

@@ -1,6 +1,7 @@
 // The error of an approach (issue 3, step 6) on hand-made curves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/study/error_metric.h"
@@ -29,6 +30,40 @@ TEST(ErrorMetric, ShiftedCurveGivesTheShift) {
 TEST(ErrorMetric, UndefinedForMismatchedOrEmptyCurves) {
     EXPECT_TRUE(std::isnan(meanAbsoluteDifference_deg(Curve{{1, 2}}, Curve{{1, 2, 3}})));
     EXPECT_TRUE(std::isnan(meanAbsoluteDifference_deg(Curve{}, Curve{})));
+}
+
+TEST(ErrorMetric, RangeOverTheZonesIsTheExtremesOfEveryRestChoice) {
+    // Both variants' rests slide over their zones; brute force over a grid of both.
+    const std::vector<double> moments{-2, -1, 0, 1, 2};
+    const Curve reference{{-10, -5, 0, 5, 10}};
+    const Curve approach{{-12, -4, 0, 8, 6}};
+    const RestFlexion a{0.5, -1.5, 2.0}, r{0.2, -0.3, 0.6};
+    const std::vector<double> range = errorRangeOverZones_deg(approach, a, reference, r, moments);
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i <= 400; ++i) {
+        for (int j = 0; j <= 400; ++j) {
+            const double a_rest = a.lo_deg + (a.hi_deg - a.lo_deg) * i / 400;
+            const double r_rest = r.lo_deg + (r.hi_deg - r.lo_deg) * j / 400;
+            Curve ap = approach, re = reference;
+            for (size_t k = 0; k < moments.size(); ++k) {
+                if (moments[k] == 0) continue;  // the step at zero load is the rest: Δθ = 0
+                ap.dtheta_deg[k] += a.rest_deg - a_rest;
+                re.dtheta_deg[k] += r.rest_deg - r_rest;
+            }
+            const double e = meanAbsoluteDifference_deg(ap, re);
+            lo = std::min(lo, e);
+            hi = std::max(hi, e);
+        }
+    }
+    ASSERT_EQ(range.size(), 2u);
+    EXPECT_NEAR(range[0], lo, 1e-9);
+    EXPECT_NEAR(range[1], hi, 1e-9);
+    EXPECT_LE(range[0], meanAbsoluteDifference_deg(approach, reference));
+    EXPECT_GE(range[1], meanAbsoluteDifference_deg(approach, reference));
+    // Unique rests: the range is the error itself.
+    const std::vector<double> point = errorRangeOverZones_deg(approach, {0, 0, 0}, reference, {0, 0, 0}, moments);
+    EXPECT_DOUBLE_EQ(point[0], 2.0);
+    EXPECT_DOUBLE_EQ(point[1], 2.0);
 }
 
 }  // namespace

@@ -166,6 +166,38 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
     return md.str();
 }
 
+std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows) {
+    std::ostringstream md;
+    const std::vector<std::string> approaches = approachList(study, summary);
+    md << "## Neutral zones: how much of the error the rest rule decides\n\n"
+       << "Where no ligament is taut and no contact touches, the no-load equilibria form a set (the neutral zone) "
+          "and the rest location is not a point. Every rest is the zone's pose nearest the reference pose (the rest "
+          "rule, `model/neutral_zone.h`). *zones* counts the accepted models whose variant has a zone; *avg range* "
+          "and *max range* are the run's average and largest error with every variant's rest moved across its "
+          "zone's flexion range to the end that makes the error smallest, and largest (Table 3's values lie "
+          "between).\n\n";
+    md << "| id | reference zones |";
+    for (const std::string& a : approaches) md << " " << cell(a) << ": zones; avg range; max range [deg] |";
+    md << "\n|---|---|";
+    for (std::size_t i = 0; i < approaches.size(); ++i) md << "---|";
+    md << "\n";
+    for (const RunRow& r : rows) {
+        md << "| " << cell(r.id) << " | " << (r.summary ? std::to_string(r.summary->reference_zones) : kDash) << " |";
+        for (const std::string& a : approaches) {
+            const ApproachError* e = r.accepted > 0 ? findError(r, a) : nullptr;
+            if (!e) {
+                md << " " << kDash << " |";
+                continue;
+            }
+            md << " " << e->zones << "; " << fixed(e->avg_lo_deg, 2) << "–" << fixed(e->avg_hi_deg, 2) << "; "
+               << fixed(e->max_lo_deg, 2) << "–" << fixed(e->max_hi_deg, 2) << " |";
+        }
+        md << "\n";
+    }
+    md << "\n";
+    return md.str();
+}
+
 std::string paperFindings(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows) {
     std::ostringstream md;
     const std::vector<std::string> approaches = approachList(study, summary);

@@ -16,6 +16,10 @@ std::string prestrainTable(const StudyDescription& study, const StudySummary& su
 // Table 3: each approach's error.
 std::string errorTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows);
 // Which approach comes closest and which is worst, ours beside the paper's.
+// The neutral zones: per run and approach, how many variants have one, and the error's
+// range as the rests slide across them.
+std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows);
+
 std::string paperFindings(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows);
 // The rejected candidates by reason and variant.
 std::string rejectionsSection(const std::vector<const CandidateRecord*>& sorted, const std::vector<RunRow>& rows);

@@ -42,7 +42,7 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
           "m and geo_mod, which approach comes closest), not the numbers.\n\n";
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
-       << paperFindings(study, summary, rows) << rejectionsSection(sorted, rows);
+       << neutralZoneTable(study, summary, rows) << paperFindings(study, summary, rows) << rejectionsSection(sorted, rows);
 
     // Figures.
     md << "## Figures\n\n";

@@ -5,6 +5,7 @@
 #include "app/study/candidate_generator.h"
 #include "app/study/error_metric.h"
 #include "app/study/variant_sweep.h"
+#include "model/neutral_zone.h"
 #include "model/pose_angles.h"
 
 namespace ankle {
@@ -14,6 +15,18 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+RestFlexion restFlexion(const VariantOutcome& v) {
+    const double rest = jointAngles(v.rest).flexion_deg;
+    if (v.zone.lo.empty()) return {rest, rest, rest};
+    return {rest, v.zone.lo[0], v.zone.hi[0]};  // theta_deg comes first
+}
+
+std::vector<double> loadSteps(const Load& load) {
+    std::vector<double> m;
+    for (int k = 0; k < load.steps; ++k) m.push_back(load.momentAt(k));
+    return m;
+}
+
 }  // namespace
 
 EvaluatorTimings& EvaluatorTimings::operator+=(const EvaluatorTimings& o) {
@@ -21,6 +34,8 @@ EvaluatorTimings& EvaluatorTimings::operator+=(const EvaluatorTimings& o) {
     setup_s += o.setup_s;
     reference_s += o.reference_s;
     approaches_s += o.approaches_s;
+    zone_s += o.zone_s;
+    zones += o.zones;
     systems_built += o.systems_built;
     variants_solved += o.variants_solved;
     candidates += o.candidates;
@@ -77,6 +92,9 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
     const VariantOutcome reference = solveVariant(system, rec.model);
     timings_.reference_s += secondsSince(t0);
     ++timings_.variants_solved;
+    timings_.zone_s += reference.zone_s;
+    timings_.zones += reference.zone.exists;
+    rec.reference_zone = reference.zone;
     rec.reference_stats = reference.stats;
     rec.solves = reference.stats.solves;
     const int n_lig = system.forces().ligamentCount();
@@ -104,12 +122,20 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
     // failure rejects the candidate and the rest are not solved.
     const std::vector<std::string> names = approachNames(study_.random_approaches);
     const std::vector<std::vector<double>> slack = approachSlackLengths(study_, run, index, rec.rest_length_mm);
+    const RestFlexion reference_rest = restFlexion(reference);
+    const std::vector<double> moments = loadSteps(rec.model.load);
+    const bool free_joint = rec.model.joint.type == JointType::Free;
     t0 = Clock::now();
     for (size_t k = 0; k < names.size(); ++k) {
         JointForces& forces = system.updForces();
         for (int i = 0; i < n_lig; ++i) forces.setSlackLength(i, slack[k][i]);
         const VariantOutcome approach = solveVariant(system, rec.model);
         ++timings_.variants_solved;
+        timings_.zone_s += approach.zone_s;
+        timings_.zones += approach.zone.exists;
+        rec.approach_zone.push_back(approach.zone);
+        rec.approach_rest.push_back(approach.zone.lo.empty() ? std::vector<double>{}
+                                                             : zoneCoordinates(approach.rest, free_joint));
         rec.approach_slack_mm.push_back(slack[k]);
         rec.approach_stats.push_back(approach.stats);
         rec.approaches.push_back(approach.curve);
@@ -121,6 +147,8 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
             break;
         }
         rec.error_deg.push_back(meanAbsoluteDifference_deg(approach.curve, rec.reference));
+        rec.error_range_deg.push_back(
+            errorRangeOverZones_deg(approach.curve, restFlexion(approach), rec.reference, reference_rest, moments));
     }
     timings_.approaches_s += secondsSince(t0);
     rec.accepted = rec.reject_reason.empty();

@@ -17,6 +17,8 @@ struct EvaluatorTimings {
     double setup_s = 0;       // resetting (or building) the Simbody system
     double reference_s = 0;   // the reference sweeps
     double approaches_s = 0;  // the approaches' sweeps
+    double zone_s = 0;        // bounding neutral zones (inside the sweeps' times)
+    int zones = 0;            // variants with a neutral zone
     int systems_built = 0;
     int variants_solved = 0;  // sweeps run, failed ones included
     int candidates = 0;

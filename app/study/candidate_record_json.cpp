@@ -1,6 +1,7 @@
 #include "app/study/candidate_record_json.h"
 
 #include "app/common/json_writer.h"
+#include "model/neutral_zone.h"
 
 namespace ankle {
 namespace {
@@ -66,6 +67,50 @@ void readSphere(const JsonValue& v, Sphere& s) {
     s.E_MPa = v.at("E_MPa").asNumber();
 }
 
+// A zone as response.json has it: {"theta_deg": [lo, hi], ...}; null if there is none.
+void writeZone(JsonWriter& w, const ZoneBounds& z, bool free_joint) {
+    if (z.lo.empty()) {
+        w.null();
+        return;
+    }
+    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
+    w.beginObject();
+    for (size_t k = 0; k < names.size(); ++k) w.key(names[k]).beginArray().value(z.lo.at(k)).value(z.hi.at(k)).endArray();
+    w.endObject();
+}
+
+ZoneBounds readZone(const JsonValue* v, bool free_joint) {
+    ZoneBounds z;
+    if (!v || v->isNull()) return z;
+    for (const std::string& name : zoneCoordinateNames(free_joint)) {
+        const std::vector<double> r = v->at(name).asNumbers();
+        if (r.size() != 2) throw JsonError("a neutral-zone range needs [lo, hi]");
+        z.lo.push_back(r[0]);
+        z.hi.push_back(r[1]);
+        z.exists = z.exists || r[1] > r[0];
+    }
+    return z;
+}
+
+// A rest location as {"theta_deg": ..., "x_mm": ..., ...}; null if it did not solve.
+void writeRest(JsonWriter& w, const std::vector<double>& c, bool free_joint) {
+    if (c.empty()) {
+        w.null();
+        return;
+    }
+    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
+    w.beginObject();
+    for (size_t k = 0; k < names.size(); ++k) w.field(names[k], c.at(k));
+    w.endObject();
+}
+
+std::vector<double> readRest(const JsonValue* v, bool free_joint) {
+    std::vector<double> c;
+    if (!v || v->isNull()) return c;
+    for (const std::string& name : zoneCoordinateNames(free_joint)) c.push_back(v->at(name).asNumber());
+    return c;
+}
+
 std::string optionalString(const JsonValue& v) { return v.isNull() ? std::string() : v.asString(); }
 
 void checkSize(size_t got, size_t expected, const char* what) {
@@ -121,6 +166,9 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
     } else {
         w.null();
     }
+    const bool free_joint = study.base.joint.type == JointType::Free;
+    w.key("neutral_zone");
+    writeZone(w, r.reference_zone, free_joint);
     w.key("rest_length_mm");
     writeNumbers(w, r.rest_length_mm);
     w.key("prestrain");
@@ -147,11 +195,21 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         writeNumbers(w, r.approach_slack_mm.at(k));
         w.key("dtheta_deg");
         writeNumbers(w, r.approaches[k].dtheta_deg);
+        w.key("rest");
+        writeRest(w, k < r.approach_rest.size() ? r.approach_rest[k] : std::vector<double>{}, free_joint);
+        w.key("neutral_zone");
+        writeZone(w, k < r.approach_zone.size() ? r.approach_zone[k] : ZoneBounds{}, free_joint);
         w.key("error_deg");
         if (ok)
-            w.value(r.error_deg.at(solved++));
+            w.value(r.error_deg.at(solved));
         else
             w.null();
+        w.key("error_range_deg");
+        if (ok && solved < r.error_range_deg.size())
+            writeNumbers(w, r.error_range_deg[solved]);
+        else
+            w.null();
+        solved += ok;
         w.key("stats");
         writeStats(w, r.approach_stats.at(k));
         w.endObject();
@@ -210,6 +268,8 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
             r.rest_z_mm = rest.at("z_mm").asNumber();
         }
     }
+    const bool free_joint = study.base.joint.type == JointType::Free;
+    r.reference_zone = readZone(v.find("neutral_zone"), free_joint);
     r.rest_length_mm = v.at("rest_length_mm").asNumbers();
     r.prestrain = v.at("prestrain").asNumbers();
     if (const JsonValue& ref = v.at("reference"); !ref.isNull()) {
@@ -225,6 +285,12 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         r.approach_slack_mm.push_back(a.at("slack_mm").asNumbers());
         r.approaches.push_back(Curve{a.at("dtheta_deg").asNumbers()});
         if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());
+        r.approach_rest.push_back(readRest(a.find("rest"), free_joint));
+        r.approach_zone.push_back(readZone(a.find("neutral_zone"), free_joint));
+        if (const JsonValue* e = a.find("error_range_deg"); e && !e->isNull()) {
+            r.error_range_deg.push_back(e->asNumbers());
+            if (r.error_range_deg.back().size() != 2) throw JsonError("error_range_deg needs [min, max]");
+        }
         r.approach_stats.push_back(readStats(a.at("stats")));
     }
     r.solves = v.at("solves").asInt();

@@ -10,4 +10,17 @@ namespace ankle {
 // point"). NaN if the curves are empty or of different lengths.
 double meanAbsoluteDifference_deg(const Curve& approach, const Curve& reference);
 
+// A variant's rest flexion [deg] by the rest rule, and its neutral zone's flexion range.
+struct RestFlexion {
+    double rest_deg = 0, lo_deg = 0, hi_deg = 0;
+};
+
+// The metric's smallest and largest value as each variant's rest slides across its zone
+// (the curves' points at non-zero load do not move; their Δθ shift by the rest's
+// change, and the step at M = 0 stays 0). `moments_Nm` are the load steps. The error at
+// the rules' rests lies between the two. {NaN, NaN} as meanAbsoluteDifference_deg.
+std::vector<double> errorRangeOverZones_deg(const Curve& approach, const RestFlexion& approach_rest,
+                                            const Curve& reference, const RestFlexion& reference_rest,
+                                            const std::vector<double>& moments_Nm);
+
 }  // namespace ankle

@@ -38,6 +38,11 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
         std::vector<double> prestrain_sum(n_lig, 0), prestrain_max(n_lig, kNaN);
         std::vector<int> slack(n_lig, 0);
         std::vector<double> error_sum(approaches.size(), 0), error_max(approaches.size(), kNaN);
+        // The error's range over the neutral zones: sums and maxima of each end.
+        std::vector<double> lo_sum(approaches.size(), 0), hi_sum(approaches.size(), 0);
+        std::vector<double> lo_max(approaches.size(), kNaN), hi_max(approaches.size(), kNaN);
+        std::vector<int> zones(approaches.size(), 0);
+        const auto maxOf = [](double acc, double x) { return std::isnan(acc) ? x : std::max(acc, x); };
         std::map<std::string, int> rejections;
         for (const CandidateRecord* c : sorted) {
             if (c->run != static_cast<int>(r)) continue;
@@ -53,17 +58,27 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
                 prestrain_sum[i] += pct;
                 prestrain_max[i] = std::isnan(prestrain_max[i]) ? pct : std::max(prestrain_max[i], pct);
             }
+            s.reference_zones += c->reference_zone.exists;
             for (size_t k = 0; k < approaches.size(); ++k) {
                 const double e = c->error_deg.at(k);
                 error_sum[k] += e;
                 error_max[k] = std::isnan(error_max[k]) ? e : std::max(error_max[k], e);
+                // Records from before the zones were bounded have no range: the error alone.
+                const bool ranged = k < c->error_range_deg.size();
+                const double lo = ranged ? c->error_range_deg[k].at(0) : e, hi = ranged ? c->error_range_deg[k].at(1) : e;
+                lo_sum[k] += lo;
+                hi_sum[k] += hi;
+                lo_max[k] = maxOf(lo_max[k], lo);
+                hi_max[k] = maxOf(hi_max[k], hi);
+                zones[k] += k < c->approach_zone.size() && c->approach_zone[k].exists;
             }
         }
         for (size_t i = 0; i < n_lig; ++i)
             s.prestrain.push_back({study.base.ligaments[i].name, mean(prestrain_sum[i], s.accepted), prestrain_max[i],
                                    s.accepted > 0 ? static_cast<double>(slack[i]) / s.accepted : kNaN});
         for (size_t k = 0; k < approaches.size(); ++k)
-            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k]});
+            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k], mean(lo_sum[k], s.accepted),
+                                   mean(hi_sum[k], s.accepted), lo_max[k], hi_max[k], zones[k]});
         s.rejections.assign(rejections.begin(), rejections.end());
         out.candidates += s.candidates;
         out.accepted += s.accepted;
@@ -105,6 +120,20 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
         w.key("error_deg").beginObject();
         for (const ApproachError& e : s.error_deg)
             w.key(e.approach).beginObject().field("avg", e.avg_deg).field("max", e.max_deg).endObject();
+        w.endObject();
+        // The neutral zones: how many variants have one, and how far the errors move as
+        // every rest slides across its zone ([smallest, largest] of avg and of max).
+        w.key("neutral_zones").beginObject();
+        w.field("reference", s.reference_zones);
+        for (const ApproachError& e : s.error_deg) w.field(e.approach, e.zones);
+        w.endObject();
+        w.key("error_range_deg").beginObject();
+        for (const ApproachError& e : s.error_deg) {
+            w.key(e.approach).beginObject();
+            w.key("avg").beginArray().value(e.avg_lo_deg).value(e.avg_hi_deg).endArray();
+            w.key("max").beginArray().value(e.max_lo_deg).value(e.max_hi_deg).endArray();
+            w.endObject();
+        }
         w.endObject();
         w.key("rejections").beginObject();
         for (const auto& [why, n] : s.rejections) w.field(why, n);

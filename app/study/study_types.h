@@ -23,6 +23,14 @@ struct SolverStats {
     double max_residual = 0;  // over the solved points [N + N·mm]
 };
 
+// A variant's neutral zone (model/neutral_zone.h): each coordinate's range over the
+// no-load equilibria, in zoneCoordinateNames() order; lo == hi when the rest is unique.
+struct ZoneBounds {
+    bool exists = false;
+    std::vector<double> lo, hi;
+    double width(size_t coordinate) const { return coordinate < lo.size() ? hi[coordinate] - lo[coordinate] : 0; }
+};
+
 // A response curve: Δθ [deg] from the variant's own rest location at each load step.
 struct Curve {
     std::vector<double> dtheta_deg;  // one per load step; empty if the variant failed
@@ -52,6 +60,13 @@ struct CandidateRecord {
     std::vector<std::vector<double>> approach_slack_mm; // per approach evaluated, per ligament
     SolverStats reference_stats;
     std::vector<SolverStats> approach_stats;            // per approach evaluated (the failed one included)
+    // The neutral zones and the approaches' rest locations (zoneCoordinates() of the rest
+    // pose; empty where the rest did not solve), and the error's range as each variant's
+    // rest slides across its zone's flexion range (per solved approach: min, max) [deg].
+    ZoneBounds reference_zone;
+    std::vector<ZoneBounds> approach_zone;              // per approach evaluated
+    std::vector<std::vector<double>> approach_rest;     // per approach evaluated
+    std::vector<std::vector<double>> error_range_deg;   // per solved approach: {min, max}
     // The approaches are evaluated in order and a rejected candidate stops at its failed
     // variant, so `approaches`, `approach_slack_mm` and `approach_stats` may be shorter than
     // approachNames() (and `error_deg` holds only the solved approaches' errors).
@@ -69,6 +84,11 @@ struct ApproachError {
     std::string approach;
     double avg_deg = 0;  // mean over accepted candidates of the per-candidate error
     double max_deg = 0;
+    // How much of it the rest rule decides: the same statistics with every variant's rest
+    // at the end of its neutral zone that makes the error smallest, and largest.
+    double avg_lo_deg = 0, avg_hi_deg = 0;
+    double max_lo_deg = 0, max_hi_deg = 0;
+    int zones = 0;  // accepted candidates whose variant of this approach has a neutral zone
 };
 
 struct RunSummary {
@@ -78,6 +98,7 @@ struct RunSummary {
     int accepted = 0;
     std::vector<LigamentPrestrain> prestrain;
     std::vector<ApproachError> error_deg;
+    int reference_zones = 0;  // accepted candidates whose reference rest has a neutral zone
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
 };
 

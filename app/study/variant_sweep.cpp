@@ -27,6 +27,12 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model) 
     const SweepResult sweep = solveSweep(system, model.load, model.solver);
     VariantOutcome out;
     out.rest = sweep.rest.pose;
+    out.zone.exists = sweep.zone.exists;
+    for (const ZoneRange& r : sweep.zone.ranges) {
+        out.zone.lo.push_back(r.lo);
+        out.zone.hi.push_back(r.hi);
+    }
+    out.zone_s = sweep.zone.seconds;
     out.stats.solves = sweep.solves();
     count(out.stats, sweep.rest);
     for (const SweepPoint& p : sweep.points) {
