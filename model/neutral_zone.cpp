@@ -289,7 +289,7 @@ private:
 
 // Barrier weights grow by this factor; the path ends when m/t, the bound on the
 // objective's distance from its optimum, is below the gap.
-constexpr double kGrowth = 1000;
+constexpr double kGrowth = 100;
 // Z has an interior when some pose keeps every constraint this far inside [mm].
 constexpr double kInteriorDepth_mm = 1e-9;
 
