@@ -19,7 +19,7 @@ import subprocess
 import sys
 import tempfile
 
-REASONS = {"no_convergence", "dislocation", "unstable", "non_finite"}
+REASONS = {"no_convergence", "dislocation", "unstable", "neutral", "non_finite"}
 PATHS = {"newton", "assembler", "ipopt"}
 TEXT_COLUMNS = {"solver", "reason", "last_path"}
 # Numbers that describe the pose and the elements, meaningless where the point failed.
