@@ -9,6 +9,8 @@
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
 #include "model/pose_angles.h"
+#include "model/rest_strain.h"
+#include "xml/model_writer.h"
 
 namespace ankle {
 namespace {
@@ -89,15 +91,39 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     printFailures(sweep);
 }
 
-int runSolve(const std::string& model_path, const std::string& out_dir) {
+// The model as solved: every slack as an explicit slack_length.
+ModelDescription solvedModel(const ModelDescription& model, const AnkleSystem& system) {
+    ModelDescription out = model;
+    for (size_t i = 0; i < out.ligaments.size(); ++i) {
+        out.ligaments[i].slack_kind = SlackKind::Length;
+        out.ligaments[i].slack_value = system.forces().ligament(static_cast<int>(i)).cable.slack_mm;
+    }
+    return out;
+}
+
+int runSolve(const std::string& model_path, const std::string& out_dir, const std::string& write_model) {
     const ModelDescription model = loadModel(model_path);  // throws InputError before any output
     AnkleSystem system(model);
+    if (hasRestStrains(model)) {
+        // The rest-strain slack lengths first, solved jointly with their rest.
+        const RestStrainSolution rs = solveRestStrains(system, model);
+        if (!rs.solved) {
+            std::fprintf(stderr, "%s: %s\n", model.source_file.c_str(), rs.detail.c_str());
+            return 3;
+        }
+        std::printf("rest strains held at the rest: slack lengths solved in %d Newton steps (residual %.2e)\n",
+                    rs.iterations, rs.residual);
+    }
     const SweepResult sweep = solveSweep(system, model.load, model.solver);
     printSummary(model, sweep);
     const ResponseTable table = responseTable(system, sweep);
     makeDirectories(out_dir);
     writeFileAtomically(out_dir + "/response.csv", responseCsv(table));
     writeFileAtomically(out_dir + "/response.json", responseJson(table, model));
+    if (!write_model.empty()) {
+        writeFileAtomically(write_model, writeModelString(solvedModel(model, system)));
+        std::printf("wrote %s (every slack as an explicit slack_length)\n", write_model.c_str());
+    }
     std::printf("wrote %s/response.csv and %s/response.json\n", out_dir.c_str(), out_dir.c_str());
     if (!sweep.complete()) {
         std::fprintf(stderr, "warning: some points did not solve; see the 'reason' column\n");
@@ -114,7 +140,10 @@ void addSolveCommand(CLI::App& app, CommandResult& result) {
     auto out = std::make_shared<std::string>("results");
     cmd->add_option("MODEL", *model, "Model description (XML); the embedded planar ankle if omitted");
     cmd->add_option("--out", *out, "Output directory for response.csv and response.json")->capture_default_str();
-    cmd->callback([model, out, &result] { result.exit_code = runSolve(*model, *out); });
+    auto write_model = std::make_shared<std::string>();
+    cmd->add_option("--write-model", *write_model,
+                    "Write the model as solved, every slack as an explicit slack_length, to this file");
+    cmd->callback([model, out, write_model, &result] { result.exit_code = runSolve(*model, *out, *write_model); });
 }
 
 }  // namespace ankle

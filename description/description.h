@@ -32,7 +32,8 @@ struct Attachment {
 
 enum class SlackKind {
     Factor,  // slack = factor × length at the reference pose (1 = strain-free)
-    Length   // slack given explicitly [mm]
+    Length,     // slack given explicitly [mm]
+    RestStrain  // slack such that the strain at the model's own rest is this value [-] (model/rest_strain.h)
 };
 
 struct Ligament {
@@ -42,7 +43,7 @@ struct Ligament {
     double A_N = 0;  // force scale of Eq. (1) [N]
     double B = 0;    // exponent of Eq. (1) [-]
     SlackKind slack_kind = SlackKind::Factor;
-    double slack_value = 1.0;  // factor [-] or length [mm]
+    double slack_value = 1.0;  // factor [-], length [mm] or rest strain [-]
     int line = 0;
 };
 

@@ -50,8 +50,13 @@ double referenceLength(const ModelDescription& model, const Ligament& ligament) 
 }
 
 double slackLength(const ModelDescription& model, const Ligament& ligament) {
-    return ligament.slack_kind == SlackKind::Length ? ligament.slack_value
-                                                    : ligament.slack_value * referenceLength(model, ligament);
+    switch (ligament.slack_kind) {
+        case SlackKind::Length: return ligament.slack_value;
+        // A start for the joint solve of model/rest_strain.h, exact when the rest is the reference pose.
+        case SlackKind::RestStrain: return referenceLength(model, ligament) / (1 + ligament.slack_value);
+        case SlackKind::Factor: break;
+    }
+    return ligament.slack_value * referenceLength(model, ligament);
 }
 
 void validateModel(const ModelDescription& model) {
@@ -91,7 +96,10 @@ void validateModel(const ModelDescription& model) {
             c.fail(l.line, who + " has zero length at the reference pose");
         if (l.slack_kind == SlackKind::Length)
             c.positive(l.slack_value, l.line, who + " slack_length [mm]");
-        else
+        else if (l.slack_kind == SlackKind::RestStrain) {
+            c.finite(l.slack_value, l.line, who + " rest_strain");
+            if (!(l.slack_value > -1)) c.fail(l.line, who + " rest_strain must be > -1 (got " + std::to_string(l.slack_value) + ")");
+        } else
             c.positive(l.slack_value, l.line, who + " slack_factor");
     }
 

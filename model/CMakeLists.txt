@@ -10,6 +10,7 @@ add_library(ankle_model
   load_sweep.cpp
   neutral_zone.cpp
   rest_location.cpp
+  rest_strain.cpp
 )
 target_include_directories(ankle_model PUBLIC ${PROJECT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})
 target_link_libraries(ankle_model PUBLIC ankle_description ${Simbody_LIBRARIES} Eigen3::Eigen PkgConfig::IPOPT)

@@ -10,6 +10,7 @@ ankle_test(test_force_laws test_force_laws.cpp)
 ankle_test(test_joint_forces test_joint_forces.cpp)
 ankle_test(test_statics test_statics.cpp)
 ankle_test(test_neutral_zone test_neutral_zone.cpp)
+ankle_test(test_rest_strain test_rest_strain.cpp)
 ankle_test(test_response_table test_response_table.cpp)
 ankle_test(test_study_report test_study_report.cpp)
 # The prestrain study (issue 3).

@@ -105,7 +105,7 @@ private:
     }
 
     Ligament readLigament(const XMLElement& e) const {
-        xml::checkAttributes(file_, e, {"name", "A", "B", "slack_factor", "slack_length"});
+        xml::checkAttributes(file_, e, {"name", "A", "B", "slack_factor", "slack_length", "rest_strain"});
         xml::checkChildren(file_, e, {"origin", "insertion"});
         Ligament l;
         l.name = xml::requiredString(file_, e, "name");
@@ -113,9 +113,16 @@ private:
         l.B = xml::requiredDouble(file_, e, "B");
         const bool factor = xml::hasAttribute(e, "slack_factor");
         const bool length = xml::hasAttribute(e, "slack_length");
+        const bool rest_strain = xml::hasAttribute(e, "rest_strain");
         if (factor && length)
             xml::fail(file_, e, "ligament '" + l.name + "' gives both slack_factor and slack_length (give one)");
-        if (length) {
+        if (rest_strain && (factor || length))
+            xml::fail(file_, e, "ligament '" + l.name + "' gives rest_strain beside " +
+                                    (factor ? "slack_factor" : "slack_length") + " (give one slack kind)");
+        if (rest_strain) {
+            l.slack_kind = SlackKind::RestStrain;
+            l.slack_value = xml::requiredDouble(file_, e, "rest_strain");
+        } else if (length) {
             l.slack_kind = SlackKind::Length;
             l.slack_value = xml::requiredDouble(file_, e, "slack_length");
         } else {

@@ -104,7 +104,7 @@ std::string writeModelString(const ModelDescription& model) {
         put(p, "name", l.name);
         put(p, "A", l.A_N);
         put(p, "B", l.B);
-        put(p, l.slack_kind == SlackKind::Length ? "slack_length" : "slack_factor", l.slack_value);
+        put(p, l.slack_kind == SlackKind::Length ? "slack_length" : l.slack_kind == SlackKind::RestStrain ? "rest_strain" : "slack_factor", l.slack_value);
         writeAttachment(p, "origin", l.origin);
         writeAttachment(p, "insertion", l.insertion);
         p.CloseElement();
