@@ -97,6 +97,7 @@ ResponseTable responseTable(AnkleSystem& system, const SweepResult& sweep) {
     for (const SweepPoint& p : sweep.points)
         t.points.push_back(rowFor(system, p.moment_Nm, p.equilibrium, p.subdivisions, rest_theta));
     t.neutral_zone = sweep.zone.ranges;
+    t.neutral_zone_bounded = sweep.zone.bounded;
     return t;
 }
 
@@ -122,7 +123,11 @@ std::string responseJson(const ResponseTable& t, const ModelDescription& model) 
     // The no-load equilibria about the rest: both ends equal when the rest is unique.
     w.key("neutral_zone").beginObject();
     for (const ZoneRange& r : t.neutral_zone) {
-        w.key(r.name).beginArray().value(r.lo).value(r.hi).endArray();
+        w.key(r.name);
+        if (t.neutral_zone_bounded)
+            w.beginArray().value(r.lo).value(r.hi).endArray();
+        else
+            w.null();  // unbounded: nothing holds the segment at zero load
     }
     w.endObject();
     w.key("points").beginArray();

@@ -23,6 +23,7 @@ struct ResponseTable {
     std::vector<Cell> rest;
     std::vector<std::vector<Cell>> points;
     std::vector<ZoneRange> neutral_zone;  // per coordinate, θ as in the theta_deg column
+    bool neutral_zone_bounded = true;     // false: written as null ranges
 };
 
 // Element values come from the system's Simbody force elements at each solved pose.

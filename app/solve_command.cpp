@@ -48,6 +48,10 @@ void printFailures(const SweepResult& sweep) {
 
 // The neutral zone: the range of every coordinate over the no-load equilibria.
 void printZone(const NeutralZone& zone) {
+    if (!zone.bounded) {
+        std::printf("neutral zone: unbounded (nothing holds the segment at zero load)\n");
+        return;
+    }
     if (!zone.exists) {
         std::printf("neutral zone: none (the rest is unique)\n");
         return;

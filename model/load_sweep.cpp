@@ -111,6 +111,13 @@ SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettin
     while (first_nonneg < load.steps && out.points[first_nonneg].moment_Nm < 0) ++first_nonneg;
     chain(first_nonneg, load.steps, +1);
     chain(first_nonneg - 1, -1, -1);
+    // Where the zone is unbounded nothing resists a load: zero stiffness, not a solver failure.
+    if (!out.zone.bounded)
+        for (SweepPoint& p : out.points)
+            if (!p.equilibrium.solved && p.equilibrium.reason == FailureReason::NoConvergence) {
+                p.equilibrium.reason = FailureReason::Neutral;
+                p.equilibrium.detail = "nothing resists the load: the no-load equilibria form an unbounded set";
+            }
     return out;
 }
 

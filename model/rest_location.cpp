@@ -45,9 +45,15 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
     const int iterations = out.equilibrium.iterations;
     out.zone = neutralZone(solver.loads(), out.equilibrium.pose, start);
     if (!out.zone.bounded) {
-        out.equilibrium.solved = false;
-        out.equilibrium.reason = FailureReason::Neutral;
-        out.equilibrium.detail = "the no-load equilibria form a set whose bounds did not converge";
+        // Nothing holds the segment: the found pose is an exact equilibrium, but no rule
+        // can pick a rest from an unbounded set; the sweep's failures will say neutral.
+        const Pose found = out.equilibrium.pose;
+        out.zone = pointZone(found, free_joint);
+        out.zone.exists = true;
+        out.zone.bounded = false;
+        certifyUnloaded(solver, out.equilibrium);
+        out.equilibrium.iterations = iterations;
+        out.equilibrium.detail = "the no-load equilibria form an unbounded set";
         return out;
     }
     out.equilibrium.pose = out.zone.rest;

@@ -44,8 +44,10 @@ TEST_F(PlanarReference, RestLocationIsTheReferencePose) {
     EXPECT_NEAR(jointAngles(sweep_.rest.pose).flexion_deg, 0, kAngleTolerance_deg);
     EXPECT_NEAR(sweep_.rest.pose.p_mm.x(), 0, kLengthTolerance_mm);
     EXPECT_NEAR(sweep_.rest.pose.p_mm.y(), 0, kLengthTolerance_mm);
-    // Every cable at slack and both contacts just touching: a one-sided, singular stiffness.
-    EXPECT_EQ(sweep_.rest.path, SolverPath::Ipopt);
+    // Every cable at slack and both contacts just touching: a one-sided, singular stiffness,
+    // certified by the unloaded-rest check (model/rest_location.h) without Ipopt.
+    EXPECT_EQ(sweep_.rest.path, SolverPath::Newton);
+    EXPECT_FALSE(sweep_.zone.exists);
 }
 
 TEST_F(PlanarReference, AngularDisplacementsMatch) {

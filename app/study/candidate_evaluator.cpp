@@ -1,5 +1,6 @@
 #include "app/study/candidate_evaluator.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "app/study/candidate_generator.h"
@@ -147,8 +148,12 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(int run, int index) {
             break;
         }
         rec.error_deg.push_back(meanAbsoluteDifference_deg(approach.curve, rec.reference));
-        rec.error_range_deg.push_back(
-            errorRangeOverZones_deg(approach.curve, restFlexion(approach), rec.reference, reference_rest, moments));
+        std::vector<double> range =
+            errorRangeOverZones_deg(approach.curve, restFlexion(approach), rec.reference, reference_rest, moments);
+        // The two sums differ in their last bits: the range holds the error by construction.
+        range[0] = std::min(range[0], rec.error_deg.back());
+        range[1] = std::max(range[1], rec.error_deg.back());
+        rec.error_range_deg.push_back(range);
     }
     timings_.approaches_s += secondsSince(t0);
     rec.accepted = rec.reject_reason.empty();
