@@ -10,6 +10,8 @@
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
 #include "model/pose_angles.h"
+#include "model/rest_strain.h"
+#include "xml/model_writer.h"
 
 namespace ankle {
 namespace {
@@ -45,6 +47,21 @@ void printFailures(const SweepResult& sweep) {
     }
 }
 
+// The neutral zone: the range of every coordinate over the no-load equilibria.
+void printZone(const NeutralZone& zone) {
+    if (!zone.bounded) {
+        std::printf("neutral zone: unbounded (nothing holds the segment at zero load)\n");
+        return;
+    }
+    if (!zone.exists) {
+        std::printf("neutral zone: none (the rest is unique)\n");
+        return;
+    }
+    std::printf("neutral zone (no ligament taut, no contact touching; the rest is its pose nearest the reference pose):\n");
+    for (const ZoneRange& r : zone.ranges)
+        std::printf("  %-22s %12.4f to %12.4f  (width %.4f)\n", r.name.c_str(), r.lo, r.hi, r.hi - r.lo);
+}
+
 void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     const Equilibrium& rest = sweep.rest;
     const JointAngles a = jointAngles(rest.pose);
@@ -52,6 +69,7 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n",
                 a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
                 rest.solved ? "solved" : reasonName(rest.reason));
+    if (sweep.rest.solved) printZone(sweep.zone);
     // A free joint also shows the coupled motions (from the rest location, but z).
     const bool spatial = !jointTypeSpec(model.joint.type).extra_reported.empty();
     std::printf("%10s %12s %10s %10s %10s %10s", "M [N*m]", "dtheta [deg]", "x [mm]", "y [mm]", "residual", "solver");
@@ -78,15 +96,39 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     printFailures(sweep);
 }
 
-int runSolve(const std::string& model_path, const std::string& out_dir) {
+// The model as solved: every slack as an explicit slack_length.
+ModelDescription solvedModel(const ModelDescription& model, const AnkleSystem& system) {
+    ModelDescription out = model;
+    for (size_t i = 0; i < out.ligaments.size(); ++i) {
+        out.ligaments[i].slack_kind = SlackKind::Length;
+        out.ligaments[i].slack_value = system.forces().ligament(static_cast<int>(i)).slack_mm;
+    }
+    return out;
+}
+
+int runSolve(const std::string& model_path, const std::string& out_dir, const std::string& write_model) {
     const ModelDescription model = loadModel(model_path);  // throws InputError before any output
     AnkleSystem system(model);
+    if (hasRestStrains(model)) {
+        // The rest-strain slack lengths first, solved jointly with their rest.
+        const RestStrainSolution rs = solveRestStrains(system, model);
+        if (!rs.solved) {
+            std::fprintf(stderr, "%s: %s\n", model.source_file.c_str(), rs.detail.c_str());
+            return 3;
+        }
+        std::printf("rest strains held at the rest: slack lengths solved in %d Newton steps (residual %.2e)\n",
+                    rs.iterations, rs.residual);
+    }
     const SweepResult sweep = solveSweep(system, model.load, model.solver);
     printSummary(model, sweep);
     const ResponseTable table = responseTable(system, sweep);
     makeDirectories(out_dir);
     writeFileAtomically(out_dir + "/response.csv", responseCsv(table));
     writeFileAtomically(out_dir + "/response.json", responseJson(table, model));
+    if (!write_model.empty()) {
+        writeFileAtomically(write_model, writeModelString(solvedModel(model, system)));
+        std::printf("wrote %s (every slack as an explicit slack_length)\n", write_model.c_str());
+    }
     std::printf("wrote %s/response.csv and %s/response.json\n", out_dir.c_str(), out_dir.c_str());
     if (!sweep.complete()) {
         std::fprintf(stderr, "warning: some points did not solve; see the 'reason' column\n");
@@ -103,7 +145,10 @@ void addSolveCommand(CLI::App& app, CommandResult& result) {
     auto out = std::make_shared<std::string>("results");
     cmd->add_option("MODEL", *model, "Model description (XML); the embedded planar ankle if omitted");
     cmd->add_option("--out", *out, "Output directory for response.csv and response.json")->capture_default_str();
-    cmd->callback([model, out, &result] { result.exit_code = runSolve(*model, *out); });
+    auto write_model = std::make_shared<std::string>();
+    cmd->add_option("--write-model", *write_model,
+                    "Write the model as solved, every slack as an explicit slack_length, to this file");
+    cmd->callback([model, out, write_model, &result] { result.exit_code = runSolve(*model, *out, *write_model); });
 }
 
 }  // namespace ankle

@@ -35,9 +35,10 @@ struct Attachment {
 
 // description/slack_length.h has their attribute names and ranges.
 enum class SlackKind {
-    Factor,          // slack = factor × length at the reference pose (1 = strain-free)
-    Length,          // slack given explicitly [mm]
-    ReferenceStrain  // slack = length at the reference pose / (1 + strain)
+    Factor,           // slack = factor × length at the reference pose (1 = strain-free)
+    Length,           // slack given explicitly [mm]
+    ReferenceStrain,  // slack = length at the reference pose / (1 + strain)
+    RestStrain        // slack such that the strain at the model's own rest is this value (model/rest_strain.h)
 };
 
 struct Ligament {
@@ -48,7 +49,7 @@ struct Ligament {
     std::string law = "exponential";
     ParameterValues parameters;
     SlackKind slack_kind = SlackKind::Factor;
-    double slack_value = 1.0;  // factor [-], length [mm] or reference strain [-]
+    double slack_value = 1.0;  // factor [-], length [mm] reference strain [-] or rest strain [-]
     int line = 0;
 };
 

@@ -12,6 +12,8 @@ const KindSpec& slackSpec() {
             {"slack_length", "mm", kRequired, 0, kUnbounded, true, false, false, "l_slack itself"},
             {"reference_strain", "-", kRequired, -1, kUnbounded, true, false, false,
              "the strain at the reference pose: l_slack = l_ref / (1 + reference_strain)"},
+            {"rest_strain", "-", kRequired, -1, kUnbounded, true, false, false,
+             "the strain at the model's own equilibrium rest, solved jointly with the rest (model/rest_strain.h)"},
         }};
     return s;
 }

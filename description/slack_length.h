@@ -1,4 +1,4 @@
-// How a ligament's slack length is given: the attribute names and ranges of the three
+// How a ligament's slack length is given: the attribute names and ranges of the four
 // kinds, and the length they give.
 #pragma once
 

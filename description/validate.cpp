@@ -92,6 +92,8 @@ double slackLength(const ModelDescription& model, const Ligament& ligament) {
     switch (ligament.slack_kind) {
         case SlackKind::Length: return ligament.slack_value;
         case SlackKind::ReferenceStrain: return referenceLength(model, ligament) / (1 + ligament.slack_value);
+        // A start for the joint solve of model/rest_strain.h, exact when the rest is the reference pose.
+        case SlackKind::RestStrain: return referenceLength(model, ligament) / (1 + ligament.slack_value);
         case SlackKind::Factor: break;
     }
     return ligament.slack_value * referenceLength(model, ligament);

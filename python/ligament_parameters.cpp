@@ -1,5 +1,6 @@
 #include "python/ligament_parameters.h"
 
+#include <limits>
 #include <stdexcept>
 
 #include "description/ligament_laws.h"
@@ -53,6 +54,11 @@ double ligamentParameter(const ModelDescription& model, const Ligament& ligament
         case SlackKind::Length: return slack_mm;
         case SlackKind::Factor: return slack_mm / reference_mm;
         case SlackKind::ReferenceStrain: return reference_mm / slack_mm - 1;
+        case SlackKind::RestStrain:
+            // The strain at the rest is the model's to find: only a target the file sets can be
+            // read; otherwise it is not known before solving (NaN, as the arrays say "none").
+            return ligament.slack_kind == SlackKind::RestStrain ? ligament.slack_value
+                                                                : std::numeric_limits<double>::quiet_NaN();
     }
     unknown(ligament, name);
 }

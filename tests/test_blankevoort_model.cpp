@@ -44,6 +44,7 @@ double slackOf(const Ligament& l) {
         case SlackKind::ReferenceStrain: return l_ref / (1 + l.slack_value);
         case SlackKind::Length: return l.slack_value;
         case SlackKind::Factor: break;
+        case SlackKind::RestStrain: ADD_FAILURE() << "these models set no rest strain"; break;
     }
     return l.slack_value * l_ref;
 }

@@ -145,7 +145,7 @@ private:
             if (given >= 0)
                 xml::fail(file_, e,
                           "ligament '" + l.name + "' gives both " + kinds[given].name + " and " + kinds[k].name +
-                              " (give at most one of slack_factor, slack_length, reference_strain)");
+                              " (give at most one of slack_factor, slack_length, reference_strain, rest_strain)");
             given = k;
         }
         l.slack_kind = given < 0 ? SlackKind::Factor : static_cast<SlackKind>(given);

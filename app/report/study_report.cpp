@@ -48,6 +48,7 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
           "m and geo_mod, which approach comes closest), not the numbers.\n\n";
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
+       << neutralZoneTable(study, summary, rows)
        << paperFindings(study, summary, rows) << comparisonTable(rows) << statisticalFindings(rows)
        << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
 

@@ -25,7 +25,8 @@ def test_planar_reference_response(planar_response):
     r = planar_response
     assert len(r) == 51 and r.complete
     assert abs(r.rest["theta_deg"]) < 1e-3 and abs(r.rest["x_mm"]) < 1e-3 and abs(r.rest["y_mm"]) < 1e-3
-    assert r.rest["solver"] == "ipopt"
+    # The strain-free rest (every cable exactly at slack) is certified unloaded, not by Ipopt.
+    assert r.rest["solver"] == "newton"
     for moment, dtheta in REFERENCE_DTHETA_DEG.items():
         i = int(np.argmin(np.abs(r.moment_Nm - moment)))
         assert abs(r.moment_Nm[i] - moment) < 1e-9
