@@ -172,7 +172,9 @@ TEST(Perturbation, EachLawsPerturbedParametersAndNoOthers) {
                 EXPECT_NE(ratio, 1.0) << name;
                 EXPECT_LE(std::abs(ratio - 1), mat + 1e-15) << name;
             }
-            if (i >= 3) EXPECT_EQ(b.parameters.at("transition_strain"), 0.06);
+            if (i >= 3) {
+                EXPECT_EQ(b.parameters.at("transition_strain"), 0.06);
+            }
         }
     }
 }
