@@ -1,6 +1,12 @@
 // The one table of joint types: the name in the files, the Simbody mobilizer that
 // model/ankle_system.cpp builds for it, its coordinates, and the angles and coordinates the
 // results report beyond flexion, x and y.
+//
+// A new joint type needs: its JointType value (description/description.h), its row here,
+// its mobilizer in model/ankle_system.cpp's mobilizer() (the compiler warns of a missing
+// case), its row in xml/README.md's table (test_format_docs), and, only if it reports a
+// coordinate other than those of `free`, that coordinate in app/response_table.cpp's
+// reported() and app/study/candidate_record_json.cpp's restCoordinate().
 #pragma once
 
 #include <string>
