@@ -6,6 +6,7 @@ add_library(ankle_common
   common/output_files.cpp
   common/directory_lock.cpp
   common/interrupt_guard.cpp
+  common/phase_clock.cpp
 )
 target_include_directories(ankle_common PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -49,6 +50,7 @@ target_sources(ankle_app PRIVATE
   report/report_tables.cpp
   report/figure_style.cpp
   report/figure_writer.cpp
+  report/fan_statistics.cpp
   report/study_figures.cpp
   report/gnuplot.cpp
   report/study_report.cpp

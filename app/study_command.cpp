@@ -64,6 +64,12 @@ int runStudyCommand(const StudyArgs& a) {
     }
     std::printf("%d candidates (%d computed, %d from earlier records), %d accepted, in %.1f s\n", r.planned,
                 r.computed, r.reused, r.accepted, r.wall_s);
+    if (!a.quiet)
+        std::fprintf(stderr,
+                     "time [wall s / cpu s]: records read %.2f / %.2f, computed %.2f / %.2f, summary + report + "
+                     "figures %.2f / %.2f\n",
+                     r.read_time.wall_s, r.read_time.cpu_s, r.compute_time.wall_s, r.compute_time.cpu_s,
+                     r.outputs_time.wall_s, r.outputs_time.cpu_s);
     if (r.summarized)
         std::printf("wrote %s: candidates.jsonl, summary.json, report.md, study.json\n", a.out.c_str());
     else

@@ -11,6 +11,7 @@ ankle_test(test_joint_forces test_joint_forces.cpp)
 ankle_test(test_statics test_statics.cpp)
 ankle_test(test_response_table test_response_table.cpp)
 ankle_test(test_study_report test_study_report.cpp)
+ankle_test(test_fan_statistics test_fan_statistics.cpp)
 # The prestrain study (issue 3).
 ankle_test(test_study_generation test_study_generation.cpp)
 ankle_test(test_error_metric test_error_metric.cpp)

@@ -22,7 +22,9 @@ std::string commonStyle() {
 }  // namespace
 
 std::string FigureWriter::data(const std::string& content) {
-    const std::string path = dir_ + "/.data." + std::to_string(::getpid()) + "." + std::to_string(counter_++) + ".dat";
+    // The figure's stem in the name: figures are drawn concurrently, each with its writer.
+    const std::string path = dir_ + "/.data." + std::to_string(::getpid()) + "." + stem_ + "." +
+                             std::to_string(counter_++) + ".dat";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << content;
     out.close();
@@ -37,6 +39,7 @@ FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
     // gnuplot writes a scratch image; only a complete one is copied into place.
     const std::string scratch_path = dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + term_.extension;
     data_error_.clear();
+    stem_ = plan.stem;
     std::string script;
     try {
         script = gnuplotTerminalLines(term_, plan.width, plan.height, scratch_path) + commonStyle() +
@@ -45,7 +48,8 @@ FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
         data_error_ = e.what();
     }
     if (data_error_.empty()) {
-        const GnuplotRun run = runGnuplot(script, dir_ + "/.gnuplot." + std::to_string(::getpid()) + ".log");
+        const GnuplotRun run =
+            runGnuplot(script, dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + ".log");
         std::ifstream in(scratch_path, std::ios::binary);
         const std::string image((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         if (!run.ok) {

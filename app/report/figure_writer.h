@@ -29,6 +29,7 @@ struct FigurePlan {
     std::function<std::string(FigureWriter&)> script;  // the body after the terminal lines
 };
 
+// One writer draws one figure at a time; figures drawn concurrently each need their own.
 class FigureWriter {
 public:
     FigureWriter(std::string fig_dir, GnuplotTerminal term) : dir_(std::move(fig_dir)), term_(std::move(term)) {}
@@ -45,6 +46,7 @@ private:
     GnuplotTerminal term_;
     std::vector<std::string> pending_;
     std::string data_error_;
+    std::string stem_;
     int counter_ = 0;
 };
 

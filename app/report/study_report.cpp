@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <sstream>
+#include <thread>
 
 #include "app/common/output_files.h"
 #include "app/report/figure_writer.h"
@@ -79,13 +82,25 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
     if (term.available) {
-        FigureWriter writer(fig_dir, term);
-        for (const FigurePlan& plan : plans) {
-            figures.push_back(writer.draw(plan));
-            // A figure of the other format left by an earlier report would now be stale.
-            const std::string other = fig_dir + "/" + plan.stem + (term.extension == ".png" ? ".svg" : ".png");
-            ::unlink(other.c_str());
-        }
+        // gnuplot renders each figure on one core: two or more at once on a multi-core machine.
+        figures.resize(plans.size());
+        std::atomic<std::size_t> next{0};
+        auto drawSome = [&] {
+            FigureWriter writer(fig_dir, term);
+            for (std::size_t i; (i = next++) < plans.size();) {
+                figures[i] = writer.draw(plans[i]);
+                // A figure of the other format left by an earlier report would now be stale.
+                const std::string other =
+                    fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
+                ::unlink(other.c_str());
+            }
+        };
+        const std::size_t workers =
+            std::min<std::size_t>(plans.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+        std::vector<std::thread> threads;
+        for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(drawSome);
+        drawSome();
+        for (std::thread& t : threads) t.join();
     } else {
         for (const FigurePlan& plan : plans)
             for (const char* ext : {".png", ".svg"}) ::unlink((fig_dir + "/" + plan.stem + ext).c_str());

@@ -95,7 +95,9 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     const InterruptGuard interrupt_guard;
     removeFinalOutputs(options.out_dir);
     Resumed resumed;
+    const PhaseClock read_clock;
     if (options.resume) resumed = resumeFrom(study, options, manifest, plan);
+    const PhaseTime read_time = read_clock.elapsed();
     if (resumed.truncated_tail && options.progress)
         std::fprintf(stderr, "resume: ignoring the unfinished last line of %s\n", study_files::kCandidates);
     writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
@@ -111,6 +113,8 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
         }
 
     StudyRunResult result;
+    result.read_time = read_time;
+    const PhaseClock compute_clock;
     result.planned = static_cast<int>(plan.size());
     result.reused = static_cast<int>(plan.size() - todo.size());
     std::vector<CandidateRecord> records;
@@ -155,6 +159,7 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
         }
     }
     out.close();
+    result.compute_time = compute_clock.elapsed();
     progress.finish();
     result.recorded = static_cast<int>(records.size());
     result.interrupted_by = InterruptGuard::signal();
@@ -167,7 +172,9 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     manifest.finished = true;
     writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
     if (options.shard.whole()) {
+        const PhaseClock outputs_clock;
         writeStudyOutputs(study, records, options.out_dir, options.report);
+        result.outputs_time = outputs_clock.elapsed();
         result.summarized = true;
     }
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/common/directory_lock.h"
+#include "app/common/phase_clock.h"
 #include "app/study/candidate_evaluator.h"
 #include "app/study/study_plan.h"
 #include "app/study/study_types.h"
@@ -35,6 +36,9 @@ struct StudyRunResult {
     // in candidates.jsonl, and neither summary.json nor report.md is written.
     int interrupted_by = 0;
     int recorded = 0;  // records in candidates.jsonl at the end (== planned unless interrupted)
+    // Where the time went: reading the earlier records (--resume), computing and appending
+    // the new ones, writing summary.json, report.md and the figures.
+    PhaseTime read_time, compute_time, outputs_time;
 };
 
 // The file names in a study directory.
