@@ -122,11 +122,11 @@ def special_cases(ankle, model, tmp):
     """Files that are not what they claim, made here rather than kept in the repository."""
     n = 0
 
-    def refuse(case, path, fragment):
+    def refuse(case, path, fragment, line="0"):
         nonlocal n
         n += 1
         out = os.path.join(tmp, "out_" + case, "results")
-        check_refusal(ankle, case, ["solve", path, "--out", out], path, "0", fragment, 2, os.path.dirname(out), tmp)
+        check_refusal(ankle, case, ["solve", path, "--out", out], path, line, fragment, 2, os.path.dirname(out), tmp)
 
     directory = os.path.join(tmp, "a_directory.xml")
     os.mkdir(directory)
@@ -141,7 +141,7 @@ def special_cases(ankle, model, tmp):
     binary = os.path.join(tmp, "random.xml")
     with open(binary, "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(1 << 20)))
-    refuse("binary file", binary, "NUL bytes")
+    refuse("binary file", binary, "NUL bytes", "1")  # a fault of the text: line 1, as xmllint
 
     # 100 MB: a valid model followed by a comment that makes it huge. Refused by its size,
     # before it is read.

@@ -94,14 +94,14 @@ void expectError(const std::string& xml, int line, std::initializer_list<std::st
 }
 
 // Reading the file at `path` must fail with line 0 (the file as a whole) and `word`.
-void expectFileError(const std::string& path, const std::string& word) {
+void expectFileError(const std::string& path, const std::string& word, int line = 0) {
     try {
         readModelFile(path);
         ADD_FAILURE() << "the file was accepted: " << path;
     } catch (const InputError& e) {
         EXPECT_EQ(e.file(), path) << e.what();
-        EXPECT_EQ(e.line(), 0) << e.what();
-        EXPECT_EQ(std::string(e.what()), path + ": " + e.message());
+        EXPECT_EQ(e.line(), line) << e.what();
+        EXPECT_EQ(std::string(e.what()), path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + e.message());
         EXPECT_TRUE(has(e.what(), word)) << "'" << word << "' not in: " << e.what();
     }
 }
@@ -651,15 +651,15 @@ TEST(ModelReaderErrors, EmptyDocument) {
         readModelString("", "test.xml");
         ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
-        EXPECT_EQ(e.line(), 0);
-        EXPECT_EQ(std::string(e.what()), "test.xml: " + e.message());
+        EXPECT_EQ(e.line(), 1);  // as xmllint: every message names a line
+        EXPECT_EQ(std::string(e.what()), "test.xml:1: " + e.message());
         EXPECT_TRUE(has(e.what(), "empty")) << e.what();
     }
     EXPECT_THROW(readModelString(" \n\t\n", "test.xml"), InputError);
-    expectError("<?xml version=\"1.0\"?>\n<!-- nothing -->\n", 0, {"no XML element"});
+    expectError("<?xml version=\"1.0\"?>\n<!-- nothing -->\n", 1, {"no XML element"});
 }
 
-TEST_F(TempDir, EmptyFile) { expectFileError(file("empty.xml", ""), "empty"); }
+TEST_F(TempDir, EmptyFile) { expectFileError(file("empty.xml", ""), "empty", 1); }
 
 TEST_F(TempDir, Directory) { expectFileError(dir_.string(), "directory"); }
 
@@ -669,7 +669,7 @@ TEST_F(TempDir, BinaryFile) {
     expectFileError(file("binary.xml", std::string("\x7f"
                                                    "ELF\x02\x01\x01\0\0\0\0",
                                                    12)),
-                    "NUL");
+                    "NUL", 1);
 }
 
 TEST_F(TempDir, FileTooLarge) {

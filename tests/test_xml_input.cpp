@@ -70,7 +70,7 @@ TEST(CharacterReferences, AllowedReferencesAndReferencesInCommentsAreRead) {
 TEST(FileKinds, Utf16IsNamed) {
     for (const std::string& bom : {std::string("\xFF\xFE"), std::string("\xFE\xFF")}) {
         const InputError e = refused(bom + std::string("<\0a\0", 4));
-        EXPECT_EQ(e.line(), 0);
+        EXPECT_EQ(e.line(), 1);  // as xmllint
         EXPECT_TRUE(has(e.what(), "UTF-16")) << e.what();
     }
 }

@@ -243,17 +243,19 @@ const tinyxml2::XMLElement& parseDocument(tinyxml2::XMLDocument& doc, const std:
                                           const char* root_name) {
     const std::string expected = "<" + std::string(root_name) + ">";
     // A byte-order mark of UTF-16 (a text editor's "Unicode"); tinyxml2 reads UTF-8 only.
+    // What is wrong with the whole text is reported at line 1, as xmllint does, so that
+    // every message names a place an editor can open.
     if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
-        throw InputError(file, 0, "the file is encoded in UTF-16; save it as UTF-8");
+        throw InputError(file, 1, "the file is encoded in UTF-16; save it as UTF-8");
     // tinyxml2 would stop at the first NUL and report something misleading.
     if (text.find('\0') != std::string::npos)
-        throw InputError(file, 0, "the file contains NUL bytes: it is a binary file, not XML");
-    if (blank(text)) throw InputError(file, 0, "the file is empty (expected an " + expected + " document)");
+        throw InputError(file, 1, "the file contains NUL bytes: it is a binary file, not XML");
+    if (blank(text)) throw InputError(file, 1, "the file is empty (expected an " + expected + " document)");
     checkCharacterReferences(text, file);
 
     const tinyxml2::XMLError error = doc.Parse(text.data(), text.size());
     if (error == tinyxml2::XML_ERROR_EMPTY_DOCUMENT)
-        throw InputError(file, 0, "the file contains no XML element (expected an " + expected + " document)");
+        throw InputError(file, 1, "the file contains no XML element (expected an " + expected + " document)");
     if (error != tinyxml2::XML_SUCCESS) {
         // A file cut short (a copy or a generator that died) fails on its last line,
         // in whatever construct the cut fell; say so rather than only what broke.
@@ -268,7 +270,7 @@ const tinyxml2::XMLElement& parseDocument(tinyxml2::XMLDocument& doc, const std:
     }
 
     const tinyxml2::XMLElement* root = doc.RootElement();
-    if (!root) throw InputError(file, 0, "the file contains no XML element (expected an " + expected + " document)");
+    if (!root) throw InputError(file, 1, "the file contains no XML element (expected an " + expected + " document)");
     if (std::strcmp(root->Name(), root_name) != 0)
         fail(file, *root, "the root element must be " + expected + ", not " + tag(*root));
     if (const tinyxml2::XMLElement* second = root->NextSiblingElement())

@@ -16,7 +16,9 @@ void ProgressMeter::update(int done, int accepted) {
     if (Clock::now() - last_print_ >= interval) print(false);
 }
 
-void ProgressMeter::finish() {
+void ProgressMeter::finish(int done, int accepted) {
+    done_ = done;
+    accepted_ = accepted;
     if (enabled_) print(true);
 }
 
@@ -26,7 +28,13 @@ void ProgressMeter::print(bool final) {
     const int computed = done_ - already_done_;
     const double rate = elapsed_s > 0 ? computed / elapsed_s : 0;
     const double pct = done_ > 0 ? 100.0 * accepted_ / done_ : 0;
-    char left[32] = "?";
+    char left[64] = "?";
+    if (final && computed <= 0) {
+        std::fprintf(out_, "%s%d/%d candidates, %d accepted (%.1f %%), all from earlier records%s\n",
+                     terminal_ ? "\r" : "", done_, total_, accepted_, pct, terminal_ ? "\033[K" : "");
+        std::fflush(out_);
+        return;
+    }
     if (final)
         std::snprintf(left, sizeof left, "done in %.1f s", elapsed_s);
     else if (rate > 0)

@@ -14,7 +14,9 @@ public:
     ProgressMeter(int total, int already_done, bool enabled, std::FILE* out = stderr);
 
     void update(int done, int accepted);  // prints if enough time has passed
-    void finish();                        // the final line
+    // The final line, with the counts at the end (a resumed study's earlier records
+    // included, which reach the file without an update).
+    void finish(int done, int accepted);
 
 private:
     void print(bool final);

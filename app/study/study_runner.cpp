@@ -160,7 +160,7 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     }
     out.close();
     result.compute_time = compute_clock.elapsed();
-    progress.finish();
+    progress.finish(static_cast<int>(records.size()), result.accepted);
     result.recorded = static_cast<int>(records.size());
     result.interrupted_by = InterruptGuard::signal();
     if (result.interrupted_by != 0 && result.recorded < result.planned) {
