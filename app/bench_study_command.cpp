@@ -1,13 +1,22 @@
 // `ankle bench-study`: how fast the study runs, and where its time goes. Runs the
-// candidates as `ankle study` does but writes nothing.
+// candidates as `ankle study` does, then writes the records, summary, report and figures
+// into a scratch directory (or --out), to time the whole job end to end.
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <thread>
 
 #include "app/commands.h"
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/common/output_files.h"
+#include "app/common/phase_clock.h"
 #include "app/study/allocator_tuning.h"
+#include "app/study/candidate_file.h"
+#include "app/study/candidate_record_json.h"
 #include "app/study/parallel_evaluation.h"
+#include "app/study/study_runner.h"
 #include "xml/study_reader.h"
 
 namespace ankle {
@@ -18,6 +27,7 @@ struct BenchArgs {
     int models = 0;
     int threads = 0;
     bool default_malloc = false;
+    std::string out;  // empty: a scratch directory, removed afterwards
 };
 
 int runBench(const BenchArgs& a) {
@@ -31,6 +41,8 @@ int runBench(const BenchArgs& a) {
     int accepted = 0;
     SolverStats paths;  // points solved by each path, over every variant
     int halved_sweeps = 0;
+    std::vector<CandidateRecord> records;
+    records.reserve(plan.size());
     ParallelCallbacks callbacks;
     callbacks.deliver = [&](size_t, CandidateRecord&& r) {
         accepted += r.accepted;
@@ -43,10 +55,33 @@ int runBench(const BenchArgs& a) {
             paths.ipopt += s.ipopt;
             halved_sweeps += s.max_subdivisions > 0;
         }
+        records.push_back(std::move(r));
     };
     const auto start = std::chrono::steady_clock::now();
     const EvaluatorTimings t = evaluateInOrder(study, plan, threads, callbacks);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    // The files `ankle study` writes, from the same records.
+    std::string dir = a.out;
+    if (dir.empty()) {
+        std::string pattern = (std::filesystem::temp_directory_path() / "ankle-bench-XXXXXX").string();
+        if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a scratch directory in /tmp");
+        dir = pattern;
+    }
+    makeDirectories(dir);
+    const PhaseClock records_clock;
+    {
+        CandidateAppender out(dir + "/" + study_files::kCandidates, 0);
+        for (const CandidateRecord& r : records) out.append(recordJsonLine(study, r));
+        out.close();
+    }
+    const PhaseTime records_time = records_clock.elapsed();
+    const PhaseClock outputs_clock;
+    writeStudyOutputs(study, records, dir, true);
+    const PhaseTime outputs_time = outputs_clock.elapsed();
+    const PhaseTime end_to_end = sinceProcessStart();
+    const double record_bytes = static_cast<double>(std::filesystem::file_size(dir + "/" + study_files::kCandidates));
+    if (a.out.empty()) std::filesystem::remove_all(dir);
 
     const int n = static_cast<int>(plan.size());
     std::printf("study: %s (%s)\n", study.name.c_str(), study.source_file.c_str());
@@ -69,6 +104,12 @@ int runBench(const BenchArgs& a) {
                 1e3 * EvaluatorTimings::kSlowCandidate_s, t.slow_candidates, t.candidates,
                 100.0 * t.slow_candidates / std::max(1, t.candidates), 100.0 * t.slow_s / std::max(1e-12, t.total_s),
                 typical_ms);
+    std::printf("records written      %8.2f s wall, %.2f s cpu   (%.0f bytes per candidate)\n", records_time.wall_s,
+                records_time.cpu_s, record_bytes / std::max(1, n));
+    std::printf("summary+report+figs  %8.2f s wall, %.2f s cpu (gnuplot included)%s%s\n", outputs_time.wall_s,
+                outputs_time.cpu_s, a.out.empty() ? "" : " -> ", a.out.c_str());
+    std::printf("end to end           %8.2f s wall, %.2f s cpu   (command start to report written)\n",
+                end_to_end.wall_s, end_to_end.cpu_s);
     return 0;
 }
 
@@ -81,6 +122,7 @@ void addBenchStudyCommand(CLI::App& app, CommandResult& result) {
     cmd->add_option("--models", a->models, "Candidates per run (overrides the description)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+    cmd->add_option("--out", a->out, "Keep the files written (default: a scratch directory, removed)");
     cmd->add_flag("--default-malloc", a->default_malloc, "Leave glibc's malloc settings alone (for comparison)");
     cmd->callback([a, &result] { result.exit_code = runBench(*a); });
 }
