@@ -12,7 +12,8 @@ namespace ankle {
 namespace {
 
 constexpr const char* kFormat = "ankle study manifest";
-constexpr int kVersion = 1;
+// 2: candidates.jsonl holds the curves to 1e-6 deg and max_residual to 3 significant digits.
+constexpr int kVersion = 2;
 
 StudyDescription rebuild(const std::string& study_xml, const std::string& study_file, const std::string& base_xml,
                          const std::string& base_name, int models) {
