@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libsimbody-dev libeigen3-dev coinor-libipopt-dev libtinyxml2-dev libcli11-dev
+  libsimbody-dev libeigen3-dev coinor-libipopt-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox
 )

@@ -39,7 +39,8 @@ target_sources(ankle_app PRIVATE
   bench_study_command.cpp
 )
 target_include_directories(ankle_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
+target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)

@@ -4,6 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+// The writer stays hand-written (the reader is nlohmann-json, app/study/json_reader.cpp):
+// its streaming output is what nlohmann's dump() would give only after building the whole
+// document as a tree, and nlohmann writes a double that is an integer as "22.0" where
+// formatNumber() writes "22", so the files' bytes would change. Measured with `ankle bench-study --threads 2`: writing the default
+// study's 2000 records takes 0.10 s cpu of 6.8 s cpu end to end (1.5 %).
 namespace ankle {
 
 std::string formatNumber(double v) {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -22,9 +23,13 @@ CandidateFileContents readCandidateFile(const std::string& path, const StudyDesc
         if (!std::filesystem::exists(path)) return out;
         throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    // Read whole, in one copy: a cluster-sized study's file is hundreds of MB.
+    std::string text;
+    in.seekg(0, std::ios::end);
+    text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
+    in.seekg(0, std::ios::beg);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
     size_t start = 0;
     int line_number = 0;
     while (start < text.size()) {
@@ -35,7 +40,7 @@ CandidateFileContents readCandidateFile(const std::string& path, const StudyDesc
             break;
         }
         StoredRecord stored;
-        stored.line = text.substr(start, end - start);
+        stored.line.assign(text, start, end - start);
         try {
             stored.record = recordFromJson(study, parseJson(stored.line));
         } catch (const JsonError& e) {

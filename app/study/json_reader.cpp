@@ -1,6 +1,7 @@
 #include "app/study/json_reader.h"
 
-#include <charconv>
+#include <nlohmann/json.hpp>
+
 #include <climits>
 #include <cmath>
 
@@ -9,24 +10,6 @@ namespace ankle {
 namespace {
 
 [[noreturn]] void typeError(const char* expected) { throw JsonError(std::string("expected ") + expected); }
-
-void appendUtf8(std::string& out, unsigned cp) {
-    if (cp < 0x80) {
-        out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-        out += static_cast<char>(0xC0 | (cp >> 6));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-        out += static_cast<char>(0xE0 | (cp >> 12));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-        out += static_cast<char>(0xF0 | (cp >> 18));
-        out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-}
 
 }  // namespace
 
@@ -85,157 +68,103 @@ const JsonValue& JsonValue::at(const std::string& key) const {
     return *v;
 }
 
-class JsonParser {
+// Builds the JsonValue tree from nlohmann-json's SAX events: the maintained library does the
+// tokenizing, unescaping and number conversion (strtod: correctly rounded, so a number
+// written shortest-round-trip reads back to the same double) and reports the errors.
+class JsonParser : public nlohmann::json_sax<nlohmann::json> {
 public:
-    explicit JsonParser(std::string_view text) : s_(text) {}
+    JsonValue document(std::string_view text) {
+        const bool ok = nlohmann::json::sax_parse(text.begin(), text.end(), this, nlohmann::json::input_format_t::json,
+                                                  /*strict=*/true, /*ignore_comments=*/false);
+        if (!ok || stack_.size() != 1) throw JsonError(error_.empty() ? "incomplete JSON" : error_);
+        return std::move(stack_.front());
+    }
 
-    JsonValue document() {
-        JsonValue v = value(0);
-        blanks();
-        if (pos_ != s_.size()) fail("unexpected text after the value");
-        return v;
+    bool null() override { return add(JsonValue()); }
+    bool boolean(bool v) override {
+        JsonValue j;
+        j.type_ = JsonValue::Type::Bool;
+        j.bool_ = v;
+        return add(std::move(j));
+    }
+    bool number_integer(number_integer_t v) override { return number(static_cast<double>(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v)); }
+    bool number_float(number_float_t v, const string_t&) override { return number(v); }
+    bool string(string_t& v) override {
+        JsonValue j;
+        j.type_ = JsonValue::Type::String;
+        j.string_ = std::move(v);
+        return add(std::move(j));
+    }
+    bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
+    bool start_object(std::size_t) override { return open(JsonValue::Type::Object); }
+    bool key(string_t& k) override {
+        keys_.push_back(std::move(k));
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(JsonValue::Type::Array); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+        // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
+        const std::string what = e.what();
+        const std::size_t colon = what.find(": ", what.find("parse error"));
+        error_ = (colon == std::string::npos ? what : what.substr(colon + 2)) + " at byte " +
+                 std::to_string(position > 0 ? position - 1 : 0);
+        return false;
     }
 
 private:
-    static constexpr int kMaxDepth = 64;
+    static constexpr std::size_t kMaxDepth = 64;
 
-    [[noreturn]] void fail(const std::string& what) const {
-        throw JsonError(what + " at byte " + std::to_string(pos_));
-    }
-    void blanks() {
-        while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
-            ++pos_;
-    }
-    bool consume(char c) {
-        blanks();
-        if (pos_ < s_.size() && s_[pos_] == c) {
-            ++pos_;
-            return true;
-        }
+    bool fail(const std::string& what) {
+        error_ = what;
         return false;
     }
-    void expect(char c) {
-        if (!consume(c)) fail(std::string("expected '") + c + "'");
+    bool number(double v) {
+        if (!std::isfinite(v)) return fail("a number out of range");
+        JsonValue j;
+        j.type_ = JsonValue::Type::Number;
+        j.number_ = v;
+        return add(std::move(j));
     }
-    void literal(std::string_view word) {
-        if (s_.substr(pos_, word.size()) != word) fail("invalid literal");
-        pos_ += word.size();
-    }
-
-    JsonValue value(int depth) {
-        if (depth > kMaxDepth) fail("nesting too deep");
-        blanks();
-        if (pos_ >= s_.size()) fail("unexpected end of text");
-        JsonValue v;
-        const char c = s_[pos_];
-        if (c == '{') {
-            ++pos_;
-            v.type_ = JsonValue::Type::Object;
-            if (consume('}')) return v;
-            do {
-                blanks();
-                std::string key = string();
-                expect(':');
-                v.object_.emplace_back(std::move(key), value(depth + 1));
-            } while (consume(','));
-            expect('}');
-        } else if (c == '[') {
-            ++pos_;
-            v.type_ = JsonValue::Type::Array;
-            if (consume(']')) return v;
-            do v.array_.push_back(value(depth + 1));
-            while (consume(','));
-            expect(']');
-        } else if (c == '"') {
-            v.type_ = JsonValue::Type::String;
-            v.string_ = string();
-        } else if (c == 't') {
-            literal("true");
-            v.type_ = JsonValue::Type::Bool;
-            v.bool_ = true;
-        } else if (c == 'f') {
-            literal("false");
-            v.type_ = JsonValue::Type::Bool;
-        } else if (c == 'n') {
-            literal("null");
-        } else if (c == '-' || (c >= '0' && c <= '9')) {
-            v.type_ = JsonValue::Type::Number;
-            v.number_ = number();
+    // A finished value goes into the open container (or is the document).
+    bool add(JsonValue&& v) {
+        if (open_.empty()) {
+            stack_.push_back(std::move(v));
+            return true;
+        }
+        JsonValue& parent = stack_[open_.back()];
+        if (parent.type_ == JsonValue::Type::Array) {
+            parent.array_.push_back(std::move(v));
         } else {
-            fail(std::string("unexpected character '") + c + "'");
+            parent.object_.emplace_back(std::move(keys_.back()), std::move(v));
+            keys_.pop_back();
         }
-        return v;
+        return true;
+    }
+    bool open(JsonValue::Type type) {
+        if (open_.size() >= kMaxDepth) return fail("nesting deeper than 64 levels");
+        JsonValue j;
+        j.type_ = type;
+        if (type == JsonValue::Type::Array) j.array_.reserve(8);  // fewer moves while a curve grows
+        open_.push_back(stack_.size());
+        stack_.push_back(std::move(j));
+        return true;
+    }
+    bool close() {
+        JsonValue v = std::move(stack_.back());
+        stack_.pop_back();
+        open_.pop_back();
+        return add(std::move(v));
     }
 
-    double number() {
-        // JSON's grammar is stricter than from_chars's: no "inf", "nan" or hexadecimal.
-        const size_t start = pos_;
-        if (s_[pos_] == '-') ++pos_;
-        while (pos_ < s_.size() && std::string_view("0123456789.eE+-").find(s_[pos_]) != std::string_view::npos) ++pos_;
-        double d = 0;
-        const char* first = s_.data() + start;
-        const char* last = s_.data() + pos_;
-        const auto r = std::from_chars(first, last, d);
-        if (r.ec != std::errc() || r.ptr != last) {
-            pos_ = start;
-            fail("invalid number");
-        }
-        return d;
-    }
-
-    std::string string() {
-        if (pos_ >= s_.size() || s_[pos_] != '"') fail("expected a string");
-        ++pos_;
-        std::string out;
-        while (true) {
-            if (pos_ >= s_.size()) fail("unterminated string");
-            const char c = s_[pos_++];
-            if (c == '"') return out;
-            if (static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
-            if (c != '\\') {
-                out += c;
-                continue;
-            }
-            if (pos_ >= s_.size()) fail("unterminated string");
-            const char e = s_[pos_++];
-            switch (e) {
-                case '"': out += '"'; break;
-                case '\\': out += '\\'; break;
-                case '/': out += '/'; break;
-                case 'b': out += '\b'; break;
-                case 'f': out += '\f'; break;
-                case 'n': out += '\n'; break;
-                case 'r': out += '\r'; break;
-                case 't': out += '\t'; break;
-                case 'u': {
-                    unsigned cp = hex4();
-                    if (cp >= 0xD800 && cp < 0xDC00 && s_.substr(pos_, 2) == "\\u") {
-                        pos_ += 2;
-                        const unsigned lo = hex4();
-                        if (lo < 0xDC00 || lo >= 0xE000) fail("invalid surrogate pair");
-                        cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-                    }
-                    appendUtf8(out, cp);
-                    break;
-                }
-                default: fail("invalid escape");
-            }
-        }
-    }
-
-    unsigned hex4() {
-        if (pos_ + 4 > s_.size()) fail("truncated \\u escape");
-        unsigned v = 0;
-        const auto r = std::from_chars(s_.data() + pos_, s_.data() + pos_ + 4, v, 16);
-        if (r.ec != std::errc() || r.ptr != s_.data() + pos_ + 4) fail("invalid \\u escape");
-        pos_ += 4;
-        return v;
-    }
-
-    std::string_view s_;
-    size_t pos_ = 0;
+    std::vector<JsonValue> stack_;    // the containers being filled, innermost last
+    std::vector<std::size_t> open_;   // their positions in stack_
+    std::vector<std::string> keys_;   // the key of each open object's pending member
+    std::string error_;
 };
 
-JsonValue parseJson(std::string_view text) { return JsonParser(text).document(); }
+JsonValue parseJson(std::string_view text) { return JsonParser().document(text); }
 
 }  // namespace ankle

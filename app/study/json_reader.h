@@ -1,6 +1,7 @@
-// A minimal JSON reader for the study's own files (candidates.jsonl, study.json), so that
-// --resume and merge can read back what the study wrote. Numbers are read with
-// std::from_chars, so a number written by formatNumber() reads back to the same double.
+// Reading the study's own files (candidates.jsonl, study.json) back, so that --resume and
+// merge can read what the study wrote: parsed by nlohmann-json (Debian's
+// nlohmann-json3-dev) into this small read-only tree. Numbers are read correctly rounded,
+// so a number written by formatNumber() reads back to the same double.
 #pragma once
 
 #include <stdexcept>
