@@ -131,6 +131,10 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
         }
     }
     e.pose = pose;
+    last_state_ = at;
+    last_pose_ = pose;
+    last_moment_Nm_ = M;
+    last_valid_ = true;
     return e;
 }
 
@@ -185,7 +189,11 @@ Equilibrium StaticsSolver::ipopt(const Pose& start, double M, int max_iterations
 
 void StaticsSolver::finish(Equilibrium& e, double M) const {
     GeneralizedState at;
-    loads_.at(e.pose, M, at, true);
+    if (last_valid_ && last_moment_Nm_ == M && last_pose_.p_mm == e.pose.p_mm && last_pose_.R == e.pose.R)
+        std::swap(at, last_state_);  // the same evaluation newton() ended with
+    else
+        loads_.at(e.pose, M, at, true);
+    last_valid_ = false;
     e.Q = at.Q;
     e.residual = GeneralizedLoads::residualNorm(at.Q);
     if (!at.Q.allFinite() || !at.K.allFinite() || !e.pose.p_mm.allFinite()) {

@@ -76,6 +76,12 @@ private:
     AnkleSystem& system_;
     GeneralizedLoads loads_;
     SolverSettings settings_;
+    // The state newton() ended at, so that finish() need not evaluate it again: valid for
+    // the next finish() only, and only for that pose and moment.
+    mutable GeneralizedState last_state_;
+    mutable Pose last_pose_;
+    mutable double last_moment_Nm_ = 0;
+    mutable bool last_valid_ = false;
 };
 
 }  // namespace ankle
