@@ -2,8 +2,6 @@
 // any number of threads, for shards merged, and after resuming an interrupted run; the
 // summary has every field; records read back exactly.
 #include <gtest/gtest.h>
-
-#include <cmath>
 #include <unistd.h>
 
 #include <filesystem>
@@ -284,9 +282,6 @@ TEST(StudyRecords, ReadBackExactly) {
         EXPECT_EQ(recordJsonLine(study, back), line);
         EXPECT_EQ(back.slack_mm, r.slack_mm);
         EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
-        // The curves are recorded to 1e-6 deg, in memory as in the file.
-        for (const double d : r.reference.dtheta_deg) EXPECT_EQ(std::round(d * 1e6) / 1e6, d);
-        EXPECT_LT(line.size(), 8000u);
         EXPECT_EQ(back.error_deg, r.error_deg);
         EXPECT_EQ(back.model.contacts[1].first.centre_mm, r.model.contacts[1].first.centre_mm);
         EXPECT_EQ(back.model.ligaments[2].B, r.model.ligaments[2].B);

@@ -3,7 +3,6 @@
 #include <chrono>
 
 #include "app/study/candidate_generator.h"
-#include "app/study/candidate_record_json.h"
 #include "app/study/error_metric.h"
 #include "app/study/variant_sweep.h"
 #include "model/pose_angles.h"
@@ -42,7 +41,6 @@ AnkleSystem& CandidateEvaluator::systemFor(const ModelDescription& model) {
 CandidateRecord CandidateEvaluator::evaluate(int run, int index) {
     const auto start = Clock::now();
     CandidateRecord rec = evaluateUntimed(run, index);
-    roundToRecordedResolution(rec);  // the record as its file will hold it
     const double s = secondsSince(start);
     ++timings_.candidates;
     timings_.total_s += s;

@@ -1,9 +1,5 @@
 #include "app/study/candidate_record_json.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-
 #include "app/common/json_writer.h"
 
 namespace ankle {
@@ -78,29 +74,7 @@ void checkSize(size_t got, size_t expected, const char* what) {
                         std::to_string(expected));
 }
 
-void roundCurve(std::vector<double>& v) {
-    // k / 10^6 with k an integer: the division is correctly rounded, so the double is the one
-    // nearest the decimal, which the shortest round-trip writer prints with ≤ 6 decimals.
-    constexpr double steps_per_deg = 1 / kCurveResolution_deg;
-    for (double& x : v)
-        if (std::isfinite(x)) x = std::round(x * steps_per_deg) / steps_per_deg;
-}
-
-double threeDigits(double x) {
-    if (!std::isfinite(x) || x == 0) return x;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2e", x);
-    return std::strtod(buf, nullptr);
-}
-
 }  // namespace
-
-void roundToRecordedResolution(CandidateRecord& r) {
-    roundCurve(r.reference.dtheta_deg);
-    for (Curve& c : r.approaches) roundCurve(c.dtheta_deg);
-    r.reference_stats.max_residual = threeDigits(r.reference_stats.max_residual);
-    for (SolverStats& s : r.approach_stats) s.max_residual = threeDigits(s.max_residual);
-}
 
 std::string recordJsonLine(const StudyDescription& study, const CandidateRecord& r) {
     JsonWriter w(false);

@@ -12,8 +12,7 @@ namespace ankle {
 namespace {
 
 constexpr const char* kFormat = "ankle study manifest";
-// 2: candidates.jsonl holds the curves to 1e-6 deg and max_residual to 3 significant digits.
-constexpr int kVersion = 2;
+constexpr int kVersion = 1;
 
 StudyDescription rebuild(const std::string& study_xml, const std::string& study_file, const std::string& base_xml,
                          const std::string& base_name, int models) {
