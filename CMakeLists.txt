@@ -43,6 +43,7 @@ find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 # Debian's python3 has python3-numpy, -pytest, -pandas (install-deps.sh); an interpreter
 # earlier on PATH (pyenv, conda) may lack them. -DPython3_EXECUTABLE=... chooses another.

@@ -6,6 +6,7 @@ add_library(ankle_common
   common/output_files.cpp
   common/directory_lock.cpp
   common/interrupt_guard.cpp
+  common/phase_clock.cpp
 )
 target_include_directories(ankle_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
 
@@ -42,7 +43,8 @@ target_sources(ankle_app PRIVATE
   bench_study_command.cpp
 )
 target_include_directories(ankle_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain>)
-target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads)
+target_link_libraries(ankle_app PUBLIC ankle_common ankle_model ankle_xml CLI11::CLI11 Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ankle main.cpp)
 target_link_libraries(ankle PRIVATE ankle_app)
@@ -61,6 +63,7 @@ target_sources(ankle_app PRIVATE
   report/report_tables.cpp
   report/figure_style.cpp
   report/figure_writer.cpp
+  report/fan_statistics.cpp
   report/study_figures.cpp
   report/statistics_tables.cpp
   report/statistics_figures.cpp

@@ -22,9 +22,9 @@ std::string commonStyle() {
 }  // namespace
 
 std::string FigureWriter::data(const std::string& content) {
-    // The figure's stem in the name: figures may be drawn at the same time, each by its writer.
-    const std::string path =
-        dir_ + "/.data." + std::to_string(::getpid()) + "." + stem_ + "." + std::to_string(counter_++) + ".dat";
+    // The figure's stem in the name: figures are drawn concurrently, each with its writer.
+    const std::string path = dir_ + "/.data." + std::to_string(::getpid()) + "." + stem_ + "." +
+                             std::to_string(counter_++) + ".dat";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << content;
     out.close();
@@ -48,7 +48,8 @@ FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
         data_error_ = e.what();
     }
     if (data_error_.empty()) {
-        const GnuplotRun run = runGnuplot(script, dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + ".log");
+        const GnuplotRun run =
+            runGnuplot(script, dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + ".log");
         std::ifstream in(scratch_path, std::ios::binary);
         const std::string image((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         if (!run.ok) {
