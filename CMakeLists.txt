@@ -53,7 +53,17 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra)
+# Warnings are errors in CI (CI=true in its environment: the default of ANKLE_WERROR).
+if("$ENV{CI}" STREQUAL "true")
+  set(ankle_werror_default ON)
+else()
+  set(ankle_werror_default OFF)
+endif()
+option(ANKLE_WERROR "Treat compiler warnings as errors" ${ankle_werror_default})
+if(ANKLE_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 add_subdirectory(description)
 add_subdirectory(model)

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libsimbody-dev libeigen3-dev coinor-libipopt-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox clang-format
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
 )
 if [[ "${1:-}" == "--fuzz" ]]; then

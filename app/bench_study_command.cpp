@@ -6,9 +6,9 @@
 #include <memory>
 #include <thread>
 
-#include "app/commands.h"
 #include <filesystem>
 #include <stdexcept>
+#include "app/commands.h"
 
 #include "app/common/output_files.h"
 #include "app/common/phase_clock.h"
@@ -89,23 +89,23 @@ int runBench(const BenchArgs& a) {
                 a.default_malloc ? "defaults" : "tuned (keepHeapBetweenSolves)");
     std::printf("wall time            %8.2f s\n", wall_s);
     std::printf("candidates/s         %8.1f\n", n / wall_s);
-    std::printf("equilibrium solves/s %8.0f   (%lld solves, %d sweeps)\n", solves / wall_s, solves,
-                t.variants_solved);
-    std::printf("thread time [s]: generate %.3f, system reset/build %.3f (%d built), reference sweeps %.2f, "
-                "approach sweeps %.2f\n",
-                t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
+    std::printf("equilibrium solves/s %8.0f   (%lld solves, %d sweeps)\n", solves / wall_s, solves, t.variants_solved);
+    std::printf(
+        "thread time [s]: generate %.3f, system reset/build %.3f (%d built), reference sweeps %.2f, "
+        "approach sweeps %.2f\n",
+        t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
     std::printf("neutral zones: %d variants, bounded in %.3f s (%.1f %% of the sweeps' thread time)\n", t.zones,
                 t.zone_s, 100.0 * t.zone_s / std::max(1e-12, t.reference_s + t.approaches_s));
     std::printf("points solved by: newton %d, assembler %d, ipopt %d; sweeps with halved steps %d\n", paths.newton,
                 paths.assembler, paths.ipopt, halved_sweeps);
-    const double typical_ms = t.candidates > t.slow_candidates
-                                  ? 1e3 * (t.total_s - t.slow_s) / (t.candidates - t.slow_candidates)
-                                  : 0;
-    std::printf("slow candidates (> %.0f ms): %d of %d (%.1f %%) took %.1f %% of the thread time; "
-                "the others %.2f ms each\n",
-                1e3 * EvaluatorTimings::kSlowCandidate_s, t.slow_candidates, t.candidates,
-                100.0 * t.slow_candidates / std::max(1, t.candidates), 100.0 * t.slow_s / std::max(1e-12, t.total_s),
-                typical_ms);
+    const double typical_ms =
+        t.candidates > t.slow_candidates ? 1e3 * (t.total_s - t.slow_s) / (t.candidates - t.slow_candidates) : 0;
+    std::printf(
+        "slow candidates (> %.0f ms): %d of %d (%.1f %%) took %.1f %% of the thread time; "
+        "the others %.2f ms each\n",
+        1e3 * EvaluatorTimings::kSlowCandidate_s, t.slow_candidates, t.candidates,
+        100.0 * t.slow_candidates / std::max(1, t.candidates), 100.0 * t.slow_s / std::max(1e-12, t.total_s),
+        typical_ms);
     std::printf("records written      %8.2f s wall, %.2f s cpu   (%.0f bytes per candidate)\n", records_time.wall_s,
                 records_time.cpu_s, record_bytes / std::max(1, n));
     std::printf("summary+report+figs  %8.2f s wall, %.2f s cpu (gnuplot included)%s%s\n", outputs_time.wall_s,

@@ -28,7 +28,8 @@ std::vector<std::string> columnsFor(const AnkleSystem& system) {
         for (const char* extra : {"residual_Mx_Nmm", "residual_My_Nmm", "residual_Mz_Nmm", "residual_Fx_N",
                                   "residual_Fy_N", "residual_Fz_N"})
             c.push_back(extra);
-    for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason", "last_path"}) c.push_back(extra);
+    for (const char* extra : {"iterations", "min_eigenvalue", "subdivisions", "reason", "last_path"})
+        c.push_back(extra);
     for (const CentralElement& e : system.forces().elements()) {
         if (e.kind == ElementKind::Ligament) {
             c.push_back(e.name + "_length_mm");
@@ -47,8 +48,12 @@ std::vector<Cell> rowFor(AnkleSystem& system, double moment_Nm, const Equilibriu
     const bool ok = e.solved;
     const auto num = [ok](double v) { return Cell::of(ok ? v : kNaN); };
     const JointAngles a = jointAngles(e.pose);
-    std::vector<Cell> r = {Cell::of(moment_Nm), num(a.flexion_deg), num(e.pose.p_mm.x()), num(e.pose.p_mm.y()),
-                           num(a.flexion_deg - rest_theta_deg), Cell::of(e.residual),
+    std::vector<Cell> r = {Cell::of(moment_Nm),
+                           num(a.flexion_deg),
+                           num(e.pose.p_mm.x()),
+                           num(e.pose.p_mm.y()),
+                           num(a.flexion_deg - rest_theta_deg),
+                           Cell::of(e.residual),
                            Cell::of(ok ? pathName(e.path) : "failed")};
     const JointTypeSpec& joint = jointTypeSpec(system.jointType());
     for (const std::string& extra : joint.extra_reported) r.push_back(num(reported(extra, a, e.pose)));
@@ -88,10 +93,8 @@ void writeJsonRow(JsonWriter& w, const std::vector<std::string>& columns, const 
     w.beginObject();
     for (size_t i = 0; i < row.size(); ++i) {
         w.key(columns[i]);
-        if (row[i].is_text)
-            w.value(row[i].text);
-        else
-            w.value(row[i].number);
+        if (row[i].is_text) w.value(row[i].text);
+        else w.value(row[i].number);
     }
     w.endObject();
 }
@@ -125,18 +128,22 @@ std::string responseJson(const ResponseTable& t, const ModelDescription& model) 
     w.field("source", model.source_file);
     w.field("joint", jointTypeSpec(model.joint.type).name);
     w.field("tolerance", model.solver.tolerance);
-    w.key("units").beginObject().field("length", "mm").field("force", "N").field("moment", "N*m")
-        .field("residual", "N + N*mm").field("angle", "deg").endObject();
+    w.key("units")
+        .beginObject()
+        .field("length", "mm")
+        .field("force", "N")
+        .field("moment", "N*m")
+        .field("residual", "N + N*mm")
+        .field("angle", "deg")
+        .endObject();
     w.key("rest");
     writeJsonRow(w, t.columns, t.rest);
     // The no-load equilibria about the rest: both ends equal when the rest is unique.
     w.key("neutral_zone").beginObject();
     for (const ZoneRange& r : t.neutral_zone) {
         w.key(r.name);
-        if (t.neutral_zone_bounded)
-            w.beginArray().value(r.lo).value(r.hi).endArray();
-        else
-            w.null();  // unbounded: nothing holds the segment at zero load
+        if (t.neutral_zone_bounded) w.beginArray().value(r.lo).value(r.hi).endArray();
+        else w.null();  // unbounded: nothing holds the segment at zero load
     }
     w.endObject();
     w.key("points").beginArray();

@@ -95,8 +95,7 @@ int runSensitivity(const SensitivityArgs& a) {
     std::ostringstream lines;
     for (const SampleOutputs& s : samples) lines << sampleJsonLine(s) << '\n';
     writeFileAtomically(a.out + "/" + kSamplesFile, lines.str());
-    writeFileAtomically(a.out + "/" + study_files::kManifest,
-                        manifestJson(makeManifest(study, 0, shard, threads)));
+    writeFileAtomically(a.out + "/" + study_files::kManifest, manifestJson(makeManifest(study, 0, shard, threads)));
     JsonWriter w;
     w.beginObject().field("run", a.run).field("samples", plan.samples).field("shard", shard.str()).endObject();
     writeFileAtomically(a.out + "/" + kShardFile, w.str() + "\n");
@@ -140,7 +139,8 @@ int mergeSensitivity(const std::vector<std::string>& dirs, const std::string& ou
             if (!line.empty()) all.push_back(parseSampleLine(line));
     }
     for (int k = 0; k < count; ++k)
-        if (!seen[k]) throw std::runtime_error("shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+        if (!seen[k])
+            throw std::runtime_error("shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
     const StudyDescription study = studyFromManifest(first);
     const SensitivityPlan plan = planSensitivity(study, run, samples);
     if (static_cast<int>(all.size()) != samples)

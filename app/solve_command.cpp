@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/model_source.h"
 #include "app/common/output_files.h"
+#include "app/model_source.h"
 #include "app/response_table.h"
 #include "description/joint_types.h"
 #include "model/ankle_system.h"
@@ -38,8 +38,7 @@ void printFailures(const SweepResult& sweep) {
         const std::string reason = why(sweep.points[i].equilibrium);
         std::size_t j = i + 1;
         while (j < n && !sweep.points[j].equilibrium.solved && why(sweep.points[j].equilibrium) == reason) ++j;
-        if (j - i == 1)
-            std::printf("  M = %.3f N*m: %s\n", sweep.points[i].moment_Nm, reason.c_str());
+        if (j - i == 1) std::printf("  M = %.3f N*m: %s\n", sweep.points[i].moment_Nm, reason.c_str());
         else
             std::printf("  M = %.3f to %.3f N*m (%zu steps): %s\n", sweep.points[i].moment_Nm,
                         sweep.points[j - 1].moment_Nm, j - i, reason.c_str());
@@ -57,7 +56,8 @@ void printZone(const NeutralZone& zone) {
         std::printf("neutral zone: none (the rest is unique)\n");
         return;
     }
-    std::printf("neutral zone (no ligament taut, no contact touching; the rest is its pose nearest the reference pose):\n");
+    std::printf(
+        "neutral zone (no ligament taut, no contact touching; the rest is its pose nearest the reference pose):\n");
     for (const ZoneRange& r : zone.ranges)
         std::printf("  %-22s %12.4f to %12.4f  (width %.4f)\n", r.name.c_str(), r.lo, r.hi, r.hi - r.lo);
 }
@@ -66,8 +66,8 @@ void printSummary(const ModelDescription& model, const SweepResult& sweep) {
     const Equilibrium& rest = sweep.rest;
     const JointAngles a = jointAngles(rest.pose);
     std::printf("model: %s (%s)\n", model.name.c_str(), model.source_file.c_str());
-    std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n",
-                a.flexion_deg, rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
+    std::printf("rest location: theta = %.4f deg, x = %.4f mm, y = %.4f mm  (residual %.2e, %s, %s)\n", a.flexion_deg,
+                rest.pose.p_mm.x(), rest.pose.p_mm.y(), rest.residual, pathName(rest.path),
                 rest.solved ? "solved" : reasonName(rest.reason));
     if (sweep.rest.solved) printZone(sweep.zone);
     // A free joint also shows the coupled motions (from the rest location, but z).

@@ -55,8 +55,9 @@ int runStudyCommand(const StudyArgs& a) {
 
     keepHeapBetweenSolves();
     if (approachNames(study).size() < 2)
-        std::fprintf(stderr, "note: the study has a single approach: nothing to compare (no comparisons in "
-                             "summary.json); the rest is written as usual\n");
+        std::fprintf(stderr,
+                     "note: the study has a single approach: nothing to compare (no comparisons in "
+                     "summary.json); the rest is written as usual\n");
     if (a.precision_deg > 0) {
         StudyDescription grown = study;
         const PrecisionTarget target{a.precision_deg, a.max_models};
@@ -72,26 +73,26 @@ int runStudyCommand(const StudyArgs& a) {
         return 0;
     }
     if (!a.quiet)
-            std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
+        std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
                      study.source_file.c_str(), study.runs.size(), options.shard.str().c_str(), options.threads,
                      a.out.c_str());
     const StudyRunResult r = runStudy(study, options);
     if (r.interrupted_by != 0) {
-        std::fprintf(stderr,
-                     "study interrupted: %d of %d candidates recorded; continue with: ankle study %s%s--out %s --resume\n",
-                     r.recorded, r.planned, a.study.c_str(), a.study.empty() ? "" : " ", a.out.c_str());
+        std::fprintf(
+            stderr,
+            "study interrupted: %d of %d candidates recorded; continue with: ankle study %s%s--out %s --resume\n",
+            r.recorded, r.planned, a.study.c_str(), a.study.empty() ? "" : " ", a.out.c_str());
         return 128 + r.interrupted_by;
     }
-    std::printf("%d candidates (%d computed, %d from earlier records), %d accepted, in %.1f s\n", r.planned,
-                r.computed, r.reused, r.accepted, r.wall_s);
+    std::printf("%d candidates (%d computed, %d from earlier records), %d accepted, in %.1f s\n", r.planned, r.computed,
+                r.reused, r.accepted, r.wall_s);
     if (!a.quiet)
         std::fprintf(stderr,
                      "time [wall s / cpu s]: records read %.2f / %.2f, computed %.2f / %.2f, summary + report + "
                      "figures %.2f / %.2f\n",
                      r.read_time.wall_s, r.read_time.cpu_s, r.compute_time.wall_s, r.compute_time.cpu_s,
                      r.outputs_time.wall_s, r.outputs_time.cpu_s);
-    if (r.summarized)
-        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, study.json\n", a.out.c_str());
+    if (r.summarized) std::printf("wrote %s: candidates.jsonl, summary.json, report.md, study.json\n", a.out.c_str());
     else
         std::printf("wrote shard %s to %s; when every shard is done: ankle merge SHARD_DIR... --out OUT\n",
                     options.shard.str().c_str(), a.out.c_str());
@@ -125,9 +126,7 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--resume", a->resume, "Continue the study in --out from its records");
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     const CLI::Validator positive(
-        [](std::string& text) {
-            return std::stod(text) > 0 ? std::string() : "must be > 0 degrees, not " + text;
-        },
+        [](std::string& text) { return std::stod(text) > 0 ? std::string() : "must be > 0 degrees, not " + text; },
         "DEG > 0");
     auto* precision =
         cmd->add_option("--precision", a->precision_deg,

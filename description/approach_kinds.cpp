@@ -92,7 +92,8 @@ void validateApproaches(const StudyDescription& study) {
     for (const ApproachDescription& a : study.approaches) {
         const std::string who = "approach '" + a.name + "': ";
         if (a.name.empty()) fail(a.line, "an approach needs a non-empty name");
-        if (kReservedNames.count(a.name)) fail(a.line, "the approach name '" + a.name + "' is reserved (it names another variant in the records)");
+        if (kReservedNames.count(a.name))
+            fail(a.line, "the approach name '" + a.name + "' is reserved (it names another variant in the records)");
         if (!names.insert(a.name).second) fail(a.line, "duplicate approach name '" + a.name + "'");
         const ApproachKind* kind = findApproachKind(a.kind);
         if (!kind) fail(a.line, who + "unknown kind '" + a.kind + "'");
@@ -102,14 +103,13 @@ void validateApproaches(const StudyDescription& study) {
             bool known = false;
             for (const std::string& g : generators) known = known || g == a.generator;
             if (!known)
-                fail(a.line, who + "unknown " + spec.tag + " generator '" + a.generator + "' (known: " +
-                                 listed(generators) + ")");
+                fail(a.line, who + "unknown " + spec.tag + " generator '" + a.generator +
+                                 "' (known: " + listed(generators) + ")");
         }
         for (const ParameterSpec& p : spec.parameters) {
             const double* v = a.parameters.find(p.name);
             if (!v) fail(a.line, who + "missing " + p.name);
-            if (!p.inRange(*v))
-                fail(a.line, who + p.name + " must be " + p.rangeText() + " (got " + number(*v) + ")");
+            if (!p.inRange(*v)) fail(a.line, who + p.name + " must be " + p.rangeText() + " (got " + number(*v) + ")");
         }
         for (const ParameterValue& v : a.parameters.all())
             if (!spec.find(v.name)) fail(a.line, who + v.name + " is not a parameter of a " + spec.tag + " approach");
@@ -120,7 +120,8 @@ void validateApproaches(const StudyDescription& study) {
         for (const LigamentValue& v : a.ligament_values) {
             if (!per) fail(v.line, who + "a " + spec.tag + " approach takes no per-ligament values");
             const int n = static_cast<int>(study.base.ligaments.size());
-            if (v.ligament_index < 0 || v.ligament_index >= n || study.base.ligaments[v.ligament_index].name != v.ligament) {
+            if (v.ligament_index < 0 || v.ligament_index >= n ||
+                study.base.ligaments[v.ligament_index].name != v.ligament) {
                 std::vector<std::string> known;
                 for (const Ligament& l : study.base.ligaments) known.push_back(l.name);
                 fail(v.line, who + "unknown ligament '" + v.ligament + "' (the base model has " + listed(known) + ")");
@@ -133,7 +134,8 @@ void validateApproaches(const StudyDescription& study) {
         }
         for (const std::string& variant : kind->variantNames(a)) {
             if (kReservedNames.count(variant))
-                fail(a.line, who + "its variant name '" + variant + "' is reserved (it names another variant in the records)");
+                fail(a.line,
+                     who + "its variant name '" + variant + "' is reserved (it names another variant in the records)");
             if (!variants.insert(variant).second)
                 fail(a.line, who + "its variant name '" + variant + "' is already taken by another approach");
         }

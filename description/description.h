@@ -67,7 +67,7 @@ struct Sphere {
 // or two convex spheres.
 struct ContactPair {
     std::string name;
-    Sphere first;   // the concave one when the pair is a ball in a socket
+    Sphere first;  // the concave one when the pair is a ball in a socket
     Sphere second;
     int line = 0;
     bool ballInSocket() const { return first.concave || second.concave; }
@@ -83,17 +83,15 @@ struct Load {
     Eigen::Vector3d constant_force_N = Eigen::Vector3d::Zero();  // at the moving body's origin
     int line = 0;
 
-    double momentAt(int step) const {
-        return moment_min_Nm + (moment_max_Nm - moment_min_Nm) * step / (steps - 1);
-    }
+    double momentAt(int step) const { return moment_min_Nm + (moment_max_Nm - moment_min_Nm) * step / (steps - 1); }
 };
 
 struct SolverSettings {
-    double tolerance = 1e-8;            // |F| [N] + |M| [N·mm], summed over components
-    int max_newton_iterations = 50;     // per attempt
+    double tolerance = 1e-8;              // |F| [N] + |M| [N·mm], summed over components
+    int max_newton_iterations = 50;       // per attempt
     int max_assembler_iterations = 3000;  // goal evaluations of the Assembler
     int max_ipopt_iterations = 500;
-    int max_subdivisions = 8;           // halvings of a failed load step
+    int max_subdivisions = 8;  // halvings of a failed load step
     int line = 0;
 };
 

@@ -4,10 +4,20 @@ namespace ankle {
 
 const std::vector<JointTypeSpec>& jointTypes() {
     static const std::vector<JointTypeSpec> types = {
-        {JointType::Planar, "planar", "Planar", "θ about z, x, y", true, {},
+        {JointType::Planar,
+         "planar",
+         "Planar",
+         "θ about z, x, y",
+         true,
+         {},
          "the moving body rotates about z and translates along x and y; z coordinates are dropped"},
-        {JointType::Free, "free", "Free", "rotation (quaternion), x, y, z", false,
-         {"inversion_deg", "internal_rotation_deg", "z_mm"}, "all six degrees of freedom"},
+        {JointType::Free,
+         "free",
+         "Free",
+         "rotation (quaternion), x, y, z",
+         false,
+         {"inversion_deg", "internal_rotation_deg", "z_mm"},
+         "all six degrees of freedom"},
     };
     return types;
 }

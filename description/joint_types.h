@@ -21,7 +21,7 @@ struct JointTypeSpec {
     std::string name;       // `<joint type="...">`
     std::string mobilizer;  // the SimTK::MobilizedBody it is
     std::string coordinates;
-    bool planar;            // drops z: the model is projected onto the sagittal plane
+    bool planar;  // drops z: the model is projected onto the sagittal plane
     // The rest location's and the response's extra columns, after theta_deg, x_mm, y_mm.
     std::vector<std::string> extra_reported;
     std::string doc;

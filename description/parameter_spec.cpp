@@ -25,8 +25,8 @@ std::string markdownTable(const KindSpec& kind, const std::string& no_default) {
     std::string t = "| attribute | unit | default | allowed | perturbed by mat_mod | meaning |\n";
     t += "|---|---|---|---|---|---|\n";
     for (const ParameterSpec& p : kind.parameters)
-        t += "| `" + p.name + "` | " + p.unit + " | " + (p.required() ? no_default : number(p.default_value)) +
-             " | " + p.rangeText() + " | " + (p.perturbed ? "yes" : "no") + " | " + p.doc + " |\n";
+        t += "| `" + p.name + "` | " + p.unit + " | " + (p.required() ? no_default : number(p.default_value)) + " | " +
+             p.rangeText() + " | " + (p.perturbed ? "yes" : "no") + " | " + p.doc + " |\n";
     return t;
 }
 

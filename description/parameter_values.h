@@ -37,10 +37,8 @@ public:
     }
     // Sets a parameter, adding it at the end if it is new.
     void set(const std::string& name, double value) {
-        if (double* v = find(name))
-            *v = value;
-        else
-            values_.push_back({name, value});
+        if (double* v = find(name)) *v = value;
+        else values_.push_back({name, value});
     }
 
 private:

@@ -2,8 +2,8 @@
 // kinds, and the length they give.
 #pragma once
 
-#include "description/parameter_spec.h"
 #include "description/description.h"
+#include "description/parameter_spec.h"
 
 namespace ankle {
 

@@ -14,9 +14,7 @@ namespace {
 struct Checker {
     const ModelDescription& model;
 
-    [[noreturn]] void fail(int line, const std::string& what) const {
-        throw InputError(model.source_file, line, what);
-    }
+    [[noreturn]] void fail(int line, const std::string& what) const { throw InputError(model.source_file, line, what); }
     void finite(double v, int line, const std::string& what) const {
         if (!std::isfinite(v)) fail(line, what + " must be a finite number");
     }
@@ -103,8 +101,8 @@ void validateModel(const ModelDescription& model) {
     const Checker c{model};
 
     const int extra_body_line = model.bodies.size() > 2 ? model.bodies[2].line : model.joint.line;
-    if (model.bodies.size() != 2) c.fail(extra_body_line, "a model needs exactly two bodies (got " +
-                                                             std::to_string(model.bodies.size()) + ")");
+    if (model.bodies.size() != 2)
+        c.fail(extra_body_line, "a model needs exactly two bodies (got " + std::to_string(model.bodies.size()) + ")");
     std::set<std::string> names;
     int fixed = 0;
     for (const Body& b : model.bodies) {
@@ -112,7 +110,8 @@ void validateModel(const ModelDescription& model) {
         if (!names.insert(b.name).second) c.fail(b.line, "duplicate body name '" + b.name + "'");
         fixed += b.fixed;
     }
-    if (fixed != 1) c.fail(model.bodies.front().line, "exactly one body must be fixed (got " + std::to_string(fixed) + ")");
+    if (fixed != 1)
+        c.fail(model.bodies.front().line, "exactly one body must be fixed (got " + std::to_string(fixed) + ")");
 
     const Joint& j = model.joint;
     const Body& parent = c.body(j.parent, j.line, "joint parent");
@@ -131,8 +130,7 @@ void validateModel(const ModelDescription& model) {
         c.finitePoint(l.origin.point_mm, l.origin.line, who + " origin");
         c.finitePoint(l.insertion.point_mm, l.insertion.line, who + " insertion");
         c.lawParameters(l, who);
-        if (!(referenceLength(model, l) > 1e-9))
-            c.fail(l.line, who + " has zero length at the reference pose");
+        if (!(referenceLength(model, l) > 1e-9)) c.fail(l.line, who + " has zero length at the reference pose");
         c.inRange(slackParameter(l.slack_kind), l.slack_value, l.line, who);
     }
 
@@ -144,7 +142,8 @@ void validateModel(const ModelDescription& model) {
         if (p.first.concave && p.second.concave) c.fail(p.line, who + " cannot have two concave spheres");
         const Body& b1 = c.body(p.first.body, p.first.line, who + " sphere");
         const Body& b2 = c.body(p.second.body, p.second.line, who + " sphere");
-        if (b1.name == b2.name) c.fail(p.line, who + " must connect the two bodies (both spheres on '" + b1.name + "')");
+        if (b1.name == b2.name)
+            c.fail(p.line, who + " must connect the two bodies (both spheres on '" + b1.name + "')");
         c.finitePoint(p.first.centre_mm, p.first.line, who + " sphere centre");
         c.finitePoint(p.second.centre_mm, p.second.line, who + " sphere centre");
         c.material(p.first, who + " sphere");

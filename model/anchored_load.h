@@ -64,8 +64,8 @@ inline Eigen::Matrix3d leftJacobianInverse(const Eigen::Vector3d& phi) {
 }
 
 struct AnchoredEnergy {
-    double value_Nmm = 0;                 // V = E_elastic + U
-    Vector6 gradient = Vector6::Zero();   // dV / d[δω; δv] at the pose (the negated anchored load)
+    double value_Nmm = 0;                // V = E_elastic + U
+    Vector6 gradient = Vector6::Zero();  // dV / d[δω; δv] at the pose (the negated anchored load)
 };
 
 // V and its gradient at `pose` from an evaluation there (`eval.wrench` includes the
@@ -76,8 +76,8 @@ inline AnchoredEnergy anchoredEnergy(const ForceEvaluation& eval, const Vector6&
     const Eigen::Vector3d dp = pose.p_mm - anchor.p_mm;
     AnchoredEnergy out;
     out.value_Nmm = eval.elastic_energy_Nmm - w_ext.head<3>().dot(phi) - w_ext.tail<3>().dot(dp);
-    out.gradient.head<3>() = -(eval.wrench.head<3>() - w_ext.head<3>()) -
-                             leftJacobianInverse(phi).transpose() * w_ext.head<3>();
+    out.gradient.head<3>() =
+        -(eval.wrench.head<3>() - w_ext.head<3>()) - leftJacobianInverse(phi).transpose() * w_ext.head<3>();
     out.gradient.tail<3>() = -eval.wrench.tail<3>();  // the elastic force and F together
     return out;
 }

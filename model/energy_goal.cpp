@@ -13,8 +13,12 @@ constexpr double kLengthScale_mm = 10.0;
 
 EnergyGoal::EnergyGoal(const GeneralizedLoads& loads, const SimTK::MobilizedBody& moving, double sweep_moment_Nm,
                        const Pose& anchor, int max_evaluations)
-    : SimTK::AssemblyCondition("joint potential energy"), loads_(loads), moving_(moving),
-      sweep_moment_Nm_(sweep_moment_Nm), anchor_(anchor), max_evaluations_(max_evaluations) {
+    : SimTK::AssemblyCondition("joint potential energy"),
+      loads_(loads),
+      moving_(moving),
+      sweep_moment_Nm_(sweep_moment_Nm),
+      anchor_(anchor),
+      max_evaluations_(max_evaluations) {
     // s: the energy at the start plus what the load can do over a radian and 10 mm, so
     // that y stays above about −π where V is bounded below.
     const Vector6 w = loads_.forces().externalWrench(sweep_moment_Nm_);

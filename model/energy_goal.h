@@ -35,8 +35,8 @@ private:
     SimTK::MobilizedBody moving_;
     double sweep_moment_Nm_;
     Pose anchor_;
-    double scale_Nmm_ = 1;   // s
-    double start_Nmm_ = 0;   // V(P0)
+    double scale_Nmm_ = 1;  // s
+    double start_Nmm_ = 0;  // V(P0)
     int max_evaluations_;
     mutable int evaluations_ = 0;
     mutable ForceEvaluation eval_;

@@ -13,11 +13,11 @@ namespace ankle {
 // F = (4/3) E* √R* δ^{3/2} for δ > 0; energy (8/15) E* √R* δ^{5/2}.
 struct HertzLaw {
     bool ball_in_socket;
-    double gap_mm;             // the centre distance at which δ = 0
-    double modulus_N_sqrtmm;   // k = (4/3) E* √R*
+    double gap_mm;            // the centre distance at which δ = 0
+    double modulus_N_sqrtmm;  // k = (4/3) E* √R*
 
-    static HertzLaw sphereSphere(bool ball_in_socket, double r_first_mm, double r_second_mm,
-                                 double E1_MPa, double nu1, double E2_MPa, double nu2);
+    static HertzLaw sphereSphere(bool ball_in_socket, double r_first_mm, double r_second_mm, double E1_MPa, double nu1,
+                                 double E2_MPa, double nu2);
     double penetration(double distance_mm) const;
     LawValue at(double distance_mm) const;
 };

@@ -15,8 +15,8 @@ using GenMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>
 using MotionMap = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 
 struct GeneralizedState {
-    GenVector Q;             // generalized forces [N·mm for rotations, N for translations]
-    GenMatrix K;             // stiffness −dQ/du (filled on request)
+    GenVector Q;  // generalized forces [N·mm for rotations, N for translations]
+    GenMatrix K;  // stiffness −dQ/du (filled on request)
 };
 
 class GeneralizedLoads {
@@ -26,8 +26,8 @@ public:
         // and Hᵀ·dW·H are gathers, not products.
         for (int j = 0; j < H_.cols(); ++j) {
             Eigen::Index row = 0;
-            const bool unit = H_.col(j).cwiseAbs().maxCoeff(&row) == 1.0 && H_.col(j).cwiseAbs().sum() == 1.0 &&
-                              H_(row, j) == 1.0;
+            const bool unit =
+                H_.col(j).cwiseAbs().maxCoeff(&row) == 1.0 && H_.col(j).cwiseAbs().sum() == 1.0 && H_(row, j) == 1.0;
             selection_.push_back(unit ? static_cast<int>(row) : -1);
             if (!unit) selects_ = false;
         }

@@ -20,7 +20,7 @@ using Ipopt::Number;
 // barrier costs Ipopt iterations even at a start that is already the minimum.
 constexpr double kRotationBox_rad = 1.0;  // per component, so |φ| ≤ √3 < π inside
 constexpr double kTranslationBox_mm = 10.0;
-constexpr double kBoxStiffness = 1e3;      // × the load's energy scale, per (box width)³
+constexpr double kBoxStiffness = 1e3;  // × the load's energy scale, per (box width)³
 
 // The energy V = E_elastic + U of the load anchored at the start (model/anchored_load.h;
 // exact for a planar joint, up to a constant) over x, the pose being start.displaced(H x).
@@ -30,8 +30,12 @@ constexpr double kBoxStiffness = 1e3;      // × the load's energy scale, per (b
 class AnchoredEnergyNlp : public Ipopt::TNLP {
 public:
     AnchoredEnergyNlp(const GeneralizedLoads& loads, const Pose& start, double moment_Nm)
-        : loads_(loads), start_(start), moment_Nm_(moment_Nm), n_(loads.dofs()),
-          w_ext_(loads.forces().externalWrench(moment_Nm)), box_(n_) {
+        : loads_(loads),
+          start_(start),
+          moment_Nm_(moment_Nm),
+          n_(loads.dofs()),
+          w_ext_(loads.forces().externalWrench(moment_Nm)),
+          box_(n_) {
         for (int i = 0; i < n_; ++i)
             box_[i] = loads.motionMap().col(i).head<3>().squaredNorm() > 0 ? kRotationBox_rad : kTranslationBox_mm;
         box_stiffness_Nmm_ = kBoxStiffness * (w_ext_.head<3>().norm() * kRotationBox_rad +
@@ -69,8 +73,8 @@ public:
     }
     bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
     bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
-    bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index,
-                Index* iRow, Index* jCol, Number* values) override {
+    bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
+                Index* jCol, Number* values) override {
         Index k = 0;
         if (values == nullptr) {
             for (Index i = 0; i < n; ++i)
@@ -127,8 +131,8 @@ private:
     double moment_Nm_;
     int n_;
     Vector6 w_ext_;
-    GenVector box_;              // half-widths of the box [rad or mm]
-    double box_stiffness_Nmm_;   // c
+    GenVector box_;             // half-widths of the box [rad or mm]
+    double box_stiffness_Nmm_;  // c
     bool evaluated_ = false;
     ForceEvaluation eval_;
     double value_ = 0;

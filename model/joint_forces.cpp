@@ -73,8 +73,7 @@ Vector6 JointForces::externalWrench(double sweep_moment_Nm) const {
     return w;
 }
 
-void JointForces::evaluate(const Pose& pose, double sweep_moment_Nm, ForceEvaluation& out,
-                           bool with_derivative) const {
+void JointForces::evaluate(const Pose& pose, double sweep_moment_Nm, ForceEvaluation& out, bool with_derivative) const {
     out.wrench = externalWrench(sweep_moment_Nm);
     out.dwrench.setZero();
     out.elastic_energy_Nmm = 0;

@@ -112,7 +112,9 @@ public:
     enum class Goal { PhaseOne, Coordinate, Distance };
 
     ZoneBarrier(const GeneralizedLoads& loads, const Pose& start)
-        : H_(loads.motionMap()), n_(loads.dofs()), free_(!loads.forces().planar()),
+        : H_(loads.motionMap()),
+          n_(loads.dofs()),
+          free_(!loads.forces().planar()),
           limits_(zoneLimits(loads.forces())) {
         for (const CentralElement& e : loads.forces().elements()) {
             moving_points_.push_back(e.on_moving_mm);
@@ -182,9 +184,7 @@ private:
         return c.sign * ((pose.toFixed(c.on_moving_mm) - c.on_fixed_mm).norm() - c.limit_mm);
     }
 
-    Pose displaced(const Pose& pose, const BigVector& step) const {
-        return pose.displaced(H_ * step.head(n_));
-    }
+    Pose displaced(const Pose& pose, const BigVector& step) const { return pose.displaced(H_ * step.head(n_)); }
 
     double objective(const Pose& pose, double s) const {
         switch (goal_) {
@@ -267,7 +267,8 @@ private:
                     dg.head<3>() += 2 * r.cross(d);
                     dg.tail<3>() += 2 * d;
                     dK += 2 * G.transpose() * G;
-                    dK.topLeftCorner<3, 3>() += d * r.transpose() + r * d.transpose() - 2 * d.dot(r) * Eigen::Matrix3d::Identity();
+                    dK.topLeftCorner<3, 3>() +=
+                        d * r.transpose() + r * d.transpose() - 2 * d.dot(r) * Eigen::Matrix3d::Identity();
                 }
                 g->head(n_) += t * (H_.transpose() * dg);
                 K->topLeftCorner(n_, n_) += t * (H_.transpose() * dK * H_);

@@ -45,7 +45,7 @@ struct NeutralZone {
     Pose rest;                      // the rest rule's pose
     int newton_steps = 0;           // barrier Newton steps spent
     double seconds = 0;             // time spent bounding it
-    bool bounded = true;            // false when a barrier path failed (an unbounded set): ranges are then the found pose
+    bool bounded = true;  // false when a barrier path failed (an unbounded set): ranges are then the found pose
 
     double width(const std::string& name) const;
     const ZoneRange* range(const std::string& name) const;

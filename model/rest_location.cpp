@@ -34,8 +34,8 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
         out.equilibrium = solver.solve(start, 0.0);
         const Equilibrium& e = out.equilibrium;
         // An unloaded pose that the solver called unstable (roundoff of a zero stiffness) is neutral.
-        unloaded = load_free && (e.solved || e.reason == FailureReason::Unstable) &&
-                   unloadedPose(forces, e.pose, tolerance);
+        unloaded =
+            load_free && (e.solved || e.reason == FailureReason::Unstable) && unloadedPose(forces, e.pose, tolerance);
         if (!unloaded && !e.solved) return out;
     }
     if (!unloaded) {

@@ -21,7 +21,7 @@ struct RestStrainSolution {
     std::vector<double> slack_mm;  // every ligament's, those of the other kinds unchanged
     double residual = 0;           // Σ|G_i| at `rest`
     int iterations = 0;
-    std::string detail;            // why no such rest exists, if none was found
+    std::string detail;  // why no such rest exists, if none was found
 };
 
 bool hasRestStrains(const ModelDescription& model);

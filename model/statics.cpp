@@ -146,9 +146,8 @@ Equilibrium StaticsSolver::assembler(const Pose& start, double M) {
         system_.setPose(start);
         SimTK::Assembler asmb(system_.system());
         asmb.setAccuracy(1e-12);
-        asmb.adoptAssemblyGoal(new EnergyGoal(loads_, system_.movingBody(), M, system_.pose(),
-                                               settings_.max_assembler_iterations),
-                                1.0);
+        asmb.adoptAssemblyGoal(
+            new EnergyGoal(loads_, system_.movingBody(), M, system_.pose(), settings_.max_assembler_iterations), 1.0);
         asmb.assemble(system_.state());
         iterations = asmb.getNumGoalEvals();
         system_.system().realize(system_.state(), SimTK::Stage::Position);
@@ -192,8 +191,7 @@ void StaticsSolver::finish(Equilibrium& e, double M) const {
     GeneralizedState at;
     if (last_valid_ && last_moment_Nm_ == M && last_pose_.p_mm == e.pose.p_mm && last_pose_.R == e.pose.R)
         std::swap(at, last_state_);  // the same evaluation newton() ended with
-    else
-        loads_.at(e.pose, M, at, true);
+    else loads_.at(e.pose, M, at, true);
     last_valid_ = false;
     e.Q = at.Q;
     e.residual = GeneralizedLoads::residualNorm(at.Q);
@@ -242,8 +240,8 @@ Equilibrium StaticsSolver::solve(const Pose& start, double M) {
     if (!e.solved || !wellConditioned(e)) {
         // Confirming a solved but near-singular point needs few iterations; where Ipopt
         // cannot improve on it, its full budget would only be spent to land on it again.
-        Equilibrium i = e.solved ? ipopt(e.pose, M, kConfirmIterations)
-                                 : ipopt(start, M, settings_.max_ipopt_iterations);
+        Equilibrium i =
+            e.solved ? ipopt(e.pose, M, kConfirmIterations) : ipopt(start, M, settings_.max_ipopt_iterations);
         finish(i, M);
         iterations += i.iterations;
         dislocated = dislocated || i.reason == FailureReason::Dislocation;

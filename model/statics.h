@@ -35,11 +35,11 @@ const char* reasonName(FailureReason reason);
 struct Equilibrium {
     bool solved = false;
     Pose pose;
-    GenVector Q;                 // the generalized residual at `pose`
-    double residual = 0;         // Σ|Q_i| [N + N·mm]
-    int iterations = 0;          // over every path tried
-    SolverPath path = SolverPath::None;   // the path that solved it, or the last one tried
-    double min_eigenvalue = 0;   // of the stiffness's symmetric part [mixed units]
+    GenVector Q;                         // the generalized residual at `pose`
+    double residual = 0;                 // Σ|Q_i| [N + N·mm]
+    int iterations = 0;                  // over every path tried
+    SolverPath path = SolverPath::None;  // the path that solved it, or the last one tried
+    double min_eigenvalue = 0;           // of the stiffness's symmetric part [mixed units]
     double max_eigenvalue = 0;
     FailureReason reason = FailureReason::None;
     std::string detail;

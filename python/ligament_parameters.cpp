@@ -11,8 +11,8 @@ namespace ankle::python {
 namespace {
 
 [[noreturn]] void unknown(const Ligament& ligament, const std::string& name) {
-    throw std::out_of_range("ligament '" + ligament.name + "' (law '" + ligament.law + "') has no parameter '" +
-                            name + "'");
+    throw std::out_of_range("ligament '" + ligament.name + "' (law '" + ligament.law + "') has no parameter '" + name +
+                            "'");
 }
 
 const ParameterSpec* lawParameter(const Ligament& ligament, const std::string& name) {

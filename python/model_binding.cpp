@@ -135,31 +135,35 @@ void bindModel(py::module_& m) {
         .def(py::init<const ModelHandle&>(), "A copy of the model")
         .def_property_readonly("name", [](const ModelHandle& h) { return h.description().name; })
         .def_property_readonly("source_file", [](const ModelHandle& h) { return h.description().source_file; })
-        .def_property_readonly("joint", [](const ModelHandle& h) {
-            return h.description().joint.type == JointType::Planar ? "planar" : "free";
-        })
-        .def("ligament_names", [](const ModelHandle& h) {
-            std::vector<std::string> names;
-            for (const Ligament& l : h.description().ligaments) names.push_back(l.name);
-            return names;
-        })
-        .def("contact_names", [](const ModelHandle& h) {
-            std::vector<std::string> names;
-            for (const ContactPair& c : h.description().contacts) names.push_back(c.name);
-            return names;
-        })
-        .def("ligament_parameter_names", [](const ModelHandle& h, const std::string& ligament) {
-            const ModelDescription d = h.description();
-            return ligamentParameterNames(d, ligamentNamed(d, ligament));
-        })
-        .def("ligament_parameter", [](const ModelHandle& h, const std::string& ligament, const std::string& name) {
-            const ModelDescription d = h.description();
-            try {
-                return ligamentParameter(d, ligamentNamed(d, ligament), name);
-            } catch (const std::out_of_range& e) {
-                throw py::attribute_error(e.what());
-            }
-        })
+        .def_property_readonly(
+            "joint",
+            [](const ModelHandle& h) { return h.description().joint.type == JointType::Planar ? "planar" : "free"; })
+        .def("ligament_names",
+             [](const ModelHandle& h) {
+                 std::vector<std::string> names;
+                 for (const Ligament& l : h.description().ligaments) names.push_back(l.name);
+                 return names;
+             })
+        .def("contact_names",
+             [](const ModelHandle& h) {
+                 std::vector<std::string> names;
+                 for (const ContactPair& c : h.description().contacts) names.push_back(c.name);
+                 return names;
+             })
+        .def("ligament_parameter_names",
+             [](const ModelHandle& h, const std::string& ligament) {
+                 const ModelDescription d = h.description();
+                 return ligamentParameterNames(d, ligamentNamed(d, ligament));
+             })
+        .def("ligament_parameter",
+             [](const ModelHandle& h, const std::string& ligament, const std::string& name) {
+                 const ModelDescription d = h.description();
+                 try {
+                     return ligamentParameter(d, ligamentNamed(d, ligament), name);
+                 } catch (const std::out_of_range& e) {
+                     throw py::attribute_error(e.what());
+                 }
+             })
         .def("set_ligament_parameter",
              [](ModelHandle& h, const std::string& ligament, const std::string& name, double value) {
                  h.edit([&](ModelDescription& d) {
@@ -170,77 +174,88 @@ void bindModel(py::module_& m) {
                      }
                  });
              })
-        .def("slack_kind", [](const ModelHandle& h, const std::string& ligament) {
-            const ModelDescription d = h.description();
-            return slackKindName(ligamentNamed(d, ligament));
-        })
-        .def("law", [](const ModelHandle& h, const std::string& ligament) {
-            const ModelDescription d = h.description();
-            return lawName(ligamentNamed(d, ligament));
-        })
-        .def("attachment", [](const ModelHandle& h, const std::string& ligament, const std::string& end) {
-            const ModelDescription d = h.description();
-            return toArray(attachmentOf(ligamentNamed(d, ligament), end).point_mm);
-        })
-        .def("attachment_body", [](const ModelHandle& h, const std::string& ligament, const std::string& end) {
-            const ModelDescription d = h.description();
-            return attachmentOf(ligamentNamed(d, ligament), end).body;
-        })
+        .def("slack_kind",
+             [](const ModelHandle& h, const std::string& ligament) {
+                 const ModelDescription d = h.description();
+                 return slackKindName(ligamentNamed(d, ligament));
+             })
+        .def("law",
+             [](const ModelHandle& h, const std::string& ligament) {
+                 const ModelDescription d = h.description();
+                 return lawName(ligamentNamed(d, ligament));
+             })
+        .def("attachment",
+             [](const ModelHandle& h, const std::string& ligament, const std::string& end) {
+                 const ModelDescription d = h.description();
+                 return toArray(attachmentOf(ligamentNamed(d, ligament), end).point_mm);
+             })
+        .def("attachment_body",
+             [](const ModelHandle& h, const std::string& ligament, const std::string& end) {
+                 const ModelDescription d = h.description();
+                 return attachmentOf(ligamentNamed(d, ligament), end).body;
+             })
         .def("set_attachment",
              [](ModelHandle& h, const std::string& ligament, const std::string& end, const py::object& point) {
                  const Eigen::Vector3d p = toVector(point);
                  h.edit([&](ModelDescription& d) { attachmentOf(ligamentNamed(d, ligament), end).point_mm = p; });
              })
         .def_property_readonly_static("sphere_parameter_names", [](py::object) { return kSphereNames; })
-        .def("sphere", [](const ModelHandle& h, const std::string& contact, int which, const std::string& name) {
-            const ModelDescription d = h.description();
-            return sphereValue(sphereOf(contactNamed(d, contact), which), name);
-        })
-        .def("sphere_body", [](const ModelHandle& h, const std::string& contact, int which) {
-            const ModelDescription d = h.description();
-            return sphereOf(contactNamed(d, contact), which).body;
-        })
-        .def("sphere_concave", [](const ModelHandle& h, const std::string& contact, int which) {
-            const ModelDescription d = h.description();
-            return sphereOf(contactNamed(d, contact), which).concave;
-        })
+        .def("sphere",
+             [](const ModelHandle& h, const std::string& contact, int which, const std::string& name) {
+                 const ModelDescription d = h.description();
+                 return sphereValue(sphereOf(contactNamed(d, contact), which), name);
+             })
+        .def("sphere_body",
+             [](const ModelHandle& h, const std::string& contact, int which) {
+                 const ModelDescription d = h.description();
+                 return sphereOf(contactNamed(d, contact), which).body;
+             })
+        .def("sphere_concave",
+             [](const ModelHandle& h, const std::string& contact, int which) {
+                 const ModelDescription d = h.description();
+                 return sphereOf(contactNamed(d, contact), which).concave;
+             })
         .def("set_sphere",
              [](ModelHandle& h, const std::string& contact, int which, const std::string& name, const py::object& v) {
-                 h.edit([&](ModelDescription& d) { setSphereValue(sphereOf(contactNamed(d, contact), which), name, v); });
+                 h.edit(
+                     [&](ModelDescription& d) { setSphereValue(sphereOf(contactNamed(d, contact), which), name, v); });
              })
         .def_property_readonly_static("load_parameter_names", [](py::object) { return kLoadNames; })
-        .def("load", [](const ModelHandle& h, const std::string& name) { return loadValue(h.description().load, name); })
-        .def("set_load", [](ModelHandle& h, const std::string& name, const py::object& v) {
-            h.edit([&](ModelDescription& d) { setLoadValue(d.load, name, v); });
-        })
+        .def("load",
+             [](const ModelHandle& h, const std::string& name) { return loadValue(h.description().load, name); })
+        .def("set_load",
+             [](ModelHandle& h, const std::string& name, const py::object& v) {
+                 h.edit([&](ModelDescription& d) { setLoadValue(d.load, name, v); });
+             })
         .def_property_readonly_static("solver_parameter_names", [](py::object) { return kSolverNames; })
-        .def("solver", [](const ModelHandle& h, const std::string& name) {
-            return solverValue(h.description().solver, name);
-        })
-        .def("set_solver", [](ModelHandle& h, const std::string& name, const py::object& v) {
-            h.edit([&](ModelDescription& d) { setSolverValue(d.solver, name, v); });
-        })
+        .def("solver",
+             [](const ModelHandle& h, const std::string& name) { return solverValue(h.description().solver, name); })
+        .def("set_solver",
+             [](ModelHandle& h, const std::string& name, const py::object& v) {
+                 h.edit([&](ModelDescription& d) { setSolverValue(d.solver, name, v); });
+             })
         .def("to_xml", [](const ModelHandle& h) { return writeModelString(h.description()); })
         .def("solve", [](ModelHandle& h) {
             py::gil_scoped_release release;
             return h.solve();
         });
 
-    py::class_<SolvedSweep, std::shared_ptr<SolvedSweep>>(m, "SolvedSweep")
-        .def("table", [](SolvedSweep& solved) {
-            const ResponseTable* table;
-            {
-                py::gil_scoped_release release;
-                table = &solved.table();
-            }
-            return responseArrays(*table);
-        });
+    py::class_<SolvedSweep, std::shared_ptr<SolvedSweep>>(m, "SolvedSweep").def("table", [](SolvedSweep& solved) {
+        const ResponseTable* table;
+        {
+            py::gil_scoped_release release;
+            table = &solved.table();
+        }
+        return responseArrays(*table);
+    });
 
-    m.def("load_model", [](const std::string& path) { return ModelHandle(loadModel(path)); }, py::arg("path"),
-          "The model in the file at path; the embedded reference planar ankle for an empty path");
-    m.def("model_from_string",
-          [](const std::string& xml, const std::string& name) { return ModelHandle(readModelString(xml, name)); },
-          py::arg("xml"), py::arg("name"));
+    m.def(
+        "load_model", [](const std::string& path) { return ModelHandle(loadModel(path)); }, py::arg("path"),
+        "The model in the file at path; the embedded reference planar ankle for an empty path");
+    m.def(
+        "model_from_string",
+        [](const std::string& xml, const std::string& name) { return ModelHandle(readModelString(xml, name)); },
+        py::arg("xml"), py::arg("name"));
 }
 
 }  // namespace ankle::python

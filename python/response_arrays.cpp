@@ -27,10 +27,8 @@ py::dict responseArrays(const ResponseTable& table) {
     py::dict rest;
     for (size_t c = 0; c < cols && c < table.rest.size(); ++c) {
         const Cell& cell = table.rest[c];
-        if (cell.is_text)
-            rest[py::str(table.columns[c])] = cell.text;
-        else
-            rest[py::str(table.columns[c])] = cell.number;
+        if (cell.is_text) rest[py::str(table.columns[c])] = cell.text;
+        else rest[py::str(table.columns[c])] = cell.number;
     }
     py::dict out;
     out["columns"] = table.columns;

@@ -24,7 +24,8 @@ void bindStudy(py::module_& m) {
             StudyRunOptions options;
             options.out_dir = out;
             options.models = models;
-            options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            options.threads =
+                threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             options.progress = progress;
             options.resume = resume;
             StudyRunResult r;
@@ -44,8 +45,7 @@ void bindStudy(py::module_& m) {
             d["interrupted_by"] = r.interrupted_by;
             return d;
         },
-        py::arg("path"), py::arg("out"), py::arg("models"), py::arg("threads"), py::arg("progress"),
-        py::arg("resume"),
+        py::arg("path"), py::arg("out"), py::arg("models"), py::arg("threads"), py::arg("progress"), py::arg("resume"),
         "Runs the study at path (the embedded Table 1 study for an empty path) into out; models, threads: 0 for "
         "the description's count and every core");
 }

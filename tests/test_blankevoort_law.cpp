@@ -53,8 +53,7 @@ TEST(BlankevoortLaw, EnergyAndStiffnessAreTheForcesIntegralAndDerivative) {
         const LawValue v = lawAt(law, l, kSlack_mm), plus = lawAt(law, l + h, kSlack_mm),
                        minus = lawAt(law, l - h, kSlack_mm);
         EXPECT_NEAR((plus.energy_Nmm - minus.energy_Nmm) / (2 * h), v.tension_N, 1e-6 * (1 + v.tension_N)) << e;
-        EXPECT_NEAR((plus.tension_N - minus.tension_N) / (2 * h), v.stiffness_N_mm, 1e-6 * (1 + v.stiffness_N_mm))
-            << e;
+        EXPECT_NEAR((plus.tension_N - minus.tension_N) / (2 * h), v.stiffness_N_mm, 1e-6 * (1 + v.stiffness_N_mm)) << e;
     }
 }
 

@@ -38,8 +38,8 @@ double exponentialForce(double A, double B, double strain) { return strain <= 0 
 
 // The slack length from the file's own numbers: the planar joint measures l_ref in x–y.
 double slackOf(const Ligament& l) {
-    const double l_ref = std::hypot(l.insertion.point_mm.x() - l.origin.point_mm.x(),
-                                    l.insertion.point_mm.y() - l.origin.point_mm.y());
+    const double l_ref =
+        std::hypot(l.insertion.point_mm.x() - l.origin.point_mm.x(), l.insertion.point_mm.y() - l.origin.point_mm.y());
     switch (l.slack_kind) {
         case SlackKind::ReferenceStrain: return l_ref / (1 + l.slack_value);
         case SlackKind::Length: return l.slack_value;

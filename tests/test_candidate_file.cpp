@@ -34,7 +34,8 @@ protected:
         study_ = readStudyString(kStudyXml, std::string(ANKLE_SOURCE_DIR) + "/xml/file.xml");
         CandidateEvaluator evaluator(study_);
         for (int j = 0; j < 3; ++j) lines_.push_back(recordJsonLine(study_, evaluator.evaluate(0, j)));
-        path_ = (fs::temp_directory_path() / ("ankle_candidate_file_" + std::to_string(::getpid()) + ".jsonl")).string();
+        path_ =
+            (fs::temp_directory_path() / ("ankle_candidate_file_" + std::to_string(::getpid()) + ".jsonl")).string();
     }
     void TearDown() override { fs::remove(path_); }
 

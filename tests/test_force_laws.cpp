@@ -11,8 +11,8 @@ namespace {
 TEST(HertzLaw, BallInSocketClosedForm) {
     // R_concave = 22, R_convex = 21, E = 30 MPa, ν = 0.4 on both surfaces.
     const HertzLaw law = HertzLaw::sphereSphere(true, 22, 21, 30, 0.4, 30, 0.4);
-    const double E_star = 1 / (2 * (1 - 0.16) / 30);   // 17.857 MPa
-    const double R_star = 1 / (1.0 / 21 - 1.0 / 22);   // 462 mm
+    const double E_star = 1 / (2 * (1 - 0.16) / 30);  // 17.857 MPa
+    const double R_star = 1 / (1.0 / 21 - 1.0 / 22);  // 462 mm
     EXPECT_NEAR(R_star, 462, 1e-9);
     EXPECT_NEAR(law.gap_mm, 1, 1e-15);
     EXPECT_EQ(law.at(0.99).tension_N, 0);

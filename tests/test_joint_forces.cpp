@@ -71,8 +71,9 @@ TEST(JointForces, EnergyGradientIsMinusTheGeneralizedForce) {
     for (int k = 0; k < loads.dofs(); ++k) {
         GenVector du = GenVector::Zero(loads.dofs());
         du[k] = 1e-6;
-        const double dE = (totalEnergy(loads, loads.displaced(pose, du), M) -
-                           totalEnergy(loads, loads.displaced(pose, -du), M)) / 2e-6;
+        const double dE =
+            (totalEnergy(loads, loads.displaced(pose, du), M) - totalEnergy(loads, loads.displaced(pose, -du), M)) /
+            2e-6;
         EXPECT_NEAR(dE, -at.Q[k], 1e-5 * (1 + std::abs(at.Q[k]))) << "mobility " << k;
     }
 }
@@ -107,7 +108,8 @@ TEST(AnkleSystem, SimbodyForcesAndEnergyMatchTheJointForces) {
 
     // Simbody's generalized forces from its own force elements.
     SimTK::Vector f;
-    system.matter().multiplyBySystemJacobianTranspose(s, system.system().getRigidBodyForces(s, SimTK::Stage::Dynamics), f);
+    system.matter().multiplyBySystemJacobianTranspose(s, system.system().getRigidBodyForces(s, SimTK::Stage::Dynamics),
+                                                      f);
     const GeneralizedLoads loads(system.forces(), system.motionMap());
     GeneralizedState at;
     loads.at(pose, M, at, false);

@@ -368,7 +368,8 @@ TEST(ModelReader, ReferenceStrainSetsTheSlackLength) {
 }
 
 TEST(ModelReader, TheLawDefaultsToExponentialAndMayBeNamed) {
-    const ModelDescription m = readModelString(with("A=\"13\" B=\"40\"", "law=\"exponential\" B=\"40\" A=\"13\""), "t.xml");
+    const ModelDescription m =
+        readModelString(with("A=\"13\" B=\"40\"", "law=\"exponential\" B=\"40\" A=\"13\""), "t.xml");
     EXPECT_EQ(m.ligaments[0].law, "exponential");
     EXPECT_EQ(m.ligaments[1].law, "exponential");
     EXPECT_EQ(m.ligaments[1].parameters.at("A"), 13.0);
@@ -557,12 +558,11 @@ TEST(ModelReaderErrors, ParameterOfAnotherLaw) {
 }
 
 TEST(ModelReaderErrors, BlankevoortParameterMissingOrOutOfRange) {
-    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\""), kAttLine,
-                {"ligament 'ATT'", "needs stiffness [N]"});
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\""), kAttLine, {"ligament 'ATT'", "needs stiffness [N]"});
     expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"-1\""), kAttLine,
                 {"stiffness [N] must be > 0"});
-    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"400\" transition_strain=\"0\""),
-                kAttLine, {"transition_strain must be > 0"});
+    expectError(with("A=\"10\" B=\"40\"", "law=\"blankevoort\" stiffness=\"400\" transition_strain=\"0\""), kAttLine,
+                {"transition_strain must be > 0"});
 }
 
 TEST(ModelReader, BlankevoortLigamentsReadAndWriteBack) {

@@ -27,7 +27,8 @@ ModelDescription laxModelStartOutside() {
 
 double squaredDisplacement(const JointForces& f, const Pose& a, const Pose& b) {
     double sum = 0;
-    for (const CentralElement& e : f.elements()) sum += (a.toFixed(e.on_moving_mm) - b.toFixed(e.on_moving_mm)).squaredNorm();
+    for (const CentralElement& e : f.elements())
+        sum += (a.toFixed(e.on_moving_mm) - b.toFixed(e.on_moving_mm)).squaredNorm();
     return sum;
 }
 

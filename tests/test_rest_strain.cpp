@@ -77,7 +77,8 @@ TEST(RestStrain, WrittenModelGivesTheSameRestAndResponse) {
     EXPECT_NEAR((sweep2.rest.pose.p_mm - sweep.rest.pose.p_mm).norm(), 0, 1e-9);
     for (size_t k = 0; k < sweep.points.size(); ++k)
         EXPECT_NEAR(jointAngles(sweep2.points[k].equilibrium.pose).flexion_deg,
-                    jointAngles(sweep.points[k].equilibrium.pose).flexion_deg, 1e-6) << k;
+                    jointAngles(sweep.points[k].equilibrium.pose).flexion_deg, 1e-6)
+            << k;
 }
 
 TEST(RestStrain, ReaderTakesRestStrainAndTheWriterKeepsIt) {

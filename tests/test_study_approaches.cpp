@@ -41,9 +41,8 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 
 struct TempDir {
-    fs::path path = fs::temp_directory_path() /
-                    ("ankle_approaches_" + std::to_string(::getpid()) + "_" +
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::path path = fs::temp_directory_path() / ("ankle_approaches_" + std::to_string(::getpid()) + "_" +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     TempDir() { fs::remove_all(path); }
     ~TempDir() { fs::remove_all(path); }
 };
@@ -110,7 +109,7 @@ TEST(DeclaredApproaches, TheExtraApproachStudyRunsAndReportsEveryApproach) {
     const std::string report = slurp(tmp.path / "report.md");
     const std::string table3 = report.substr(report.find("## Table 3"));
     for (const std::string& n : names) {
-        EXPECT_NE(summary.find("\"" + n + "\": {"), std::string::npos) << n;   // error_deg, keyed by name
+        EXPECT_NE(summary.find("\"" + n + "\": {"), std::string::npos) << n;  // error_deg, keyed by name
         EXPECT_NE(records.find("{\"name\":\"" + n + "\""), std::string::npos) << n;
         EXPECT_NE(table3.find("| " + n + " [deg] |"), std::string::npos) << n;
     }
@@ -155,7 +154,9 @@ TEST(DeclaredApproaches, AChangedApproachIsNotTheStudyOfItsText) {
 // Line numbers below: line 1 is the declaration, <approaches> is line 4, its first child line 5.
 std::string study(const std::string& approaches) {
     return "<?xml version=\"1.0\"?>\n<ankle_study version=\"1\">\n  <base_model file=\"b.xml\"/>\n"
-           "  <approaches" + approaches + "</approaches>\n"
+           "  <approaches" +
+           approaches +
+           "</approaches>\n"
            "  <runs><run id=\"1\" geo_mod=\"0.5\" mat_mod=\"0.5\" m=\"5\" candidates=\"2\" seed=\"1\"/></runs>\n"
            "</ankle_study>\n";
 }
@@ -228,7 +229,8 @@ TEST(DeclaredApproaches, TheReadmeDocumentsExactlyTheRegisteredKinds) {
     const std::string readme = slurp(kSource / "xml/README.md");
     const std::string generated = approachKindsMarkdown();
     EXPECT_NE(readme.find(generated), std::string::npos)
-        << "xml/README.md should hold, under <approach>, exactly this text:\n" << generated;
+        << "xml/README.md should hold, under <approach>, exactly this text:\n"
+        << generated;
     // And nothing documented as a kind that is not registered.
     const size_t from = readme.find("### `<approaches>`");
     ASSERT_NE(from, std::string::npos);

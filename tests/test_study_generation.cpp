@@ -104,7 +104,7 @@ TEST(Perturbation, EveryParameterWithinItsBounds) {
                     max_geo = std::max({max_geo, d1, d2});
                 }
                 for (const auto& [x, x0] : {std::pair{b.parameters.at("A"), a.parameters.at("A")},
-                                                  std::pair{b.parameters.at("B"), a.parameters.at("B")}}) {
+                                            std::pair{b.parameters.at("B"), a.parameters.at("B")}}) {
                     ASSERT_LE(std::abs(x / x0 - 1), mat + 1e-15);
                     max_mat = std::max(max_mat, std::abs(x / x0 - 1));
                 }
@@ -115,7 +115,8 @@ TEST(Perturbation, EveryParameterWithinItsBounds) {
             for (size_t p = 0; p < c.model.contacts.size(); ++p) {
                 const ContactPair& pair = c.model.contacts[p];
                 const ContactPair& base = study.base.contacts[p];
-                for (const auto& [s, s0] : {std::pair{&pair.first, &base.first}, std::pair{&pair.second, &base.second}}) {
+                for (const auto& [s, s0] :
+                     {std::pair{&pair.first, &base.first}, std::pair{&pair.second, &base.second}}) {
                     for (int k = 0; k < 3; ++k) ASSERT_LE(std::abs(s->centre_mm[k] - s0->centre_mm[k]), geo);
                     ASSERT_LE(std::abs(s->E_MPa / s0->E_MPa - 1), mat + 1e-15);
                     EXPECT_EQ(s->radius_mm, s0->radius_mm);  // radii are off by default

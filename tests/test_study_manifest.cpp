@@ -65,7 +65,7 @@ TEST(StudyManifest, RebuildsTheSameStudyWithModelsApplied) {
 TEST(StudyManifest, AnotherStudyIsNotTheSame) {
     const StudyManifest a = makeManifest(study(), 0, Shard{}, 1);
     EXPECT_TRUE(sameStudy(a, makeManifest(study(), 0, parseShard("0/2"), 4)));  // share and threads may differ
-    EXPECT_FALSE(sameStudy(a, makeManifest(study(5), 5, Shard{}, 1)));         // --models differs
+    EXPECT_FALSE(sameStudy(a, makeManifest(study(5), 5, Shard{}, 1)));          // --models differs
     std::string other = kStudyXml;
     other.replace(other.find("seed=\"8\""), 8, "seed=\"9\"");
     const StudyDescription changed = readStudyString(other, std::string(ANKLE_SOURCE_DIR) + "/xml/manifest.xml");

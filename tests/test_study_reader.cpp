@@ -2,9 +2,9 @@
 // is Table 1, and bad input is refused with the file and line.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "description/approach_kinds.h"
 #include "description/input_error.h"
@@ -119,7 +119,8 @@ TEST(StudyReader, StructureErrorsNameTheLine) {
 
 TEST(StudyReader, ValueErrorsNameTheLine) {
     EXPECT_EQ(errorOf(replaced(kStudy, "id=\"b\"", "id=\"a\"")), "study.xml:8: duplicate run id 'a'");
-    EXPECT_EQ(errorOf(replaced(kStudy, "m=\"7\"", "m=\"200\"")), "study.xml:8: run 'b': m must lie in (0, 200) (got 200)");
+    EXPECT_EQ(errorOf(replaced(kStudy, "m=\"7\"", "m=\"200\"")),
+              "study.xml:8: run 'b': m must lie in (0, 200) (got 200)");
     EXPECT_EQ(errorOf(replaced(kStudy, "mat_mod=\"0\"", "mat_mod=\"100\"")),
               "study.xml:8: run 'b': mat_mod [%] must lie in [0, 100) (got 100)");
     EXPECT_EQ(errorOf(replaced(kStudy, "geo_mod=\"1.5\"", "geo_mod=\"-1\"")),
@@ -133,7 +134,8 @@ TEST(StudyReader, ValueErrorsNameTheLine) {
     EXPECT_EQ(errorOf(replaced(kStudy, "random=\"2\"", "random=\"101\"")),
               "study.xml:5: the number of random approaches must lie in [0, 100] (got 101)");
     const std::string no_runs = replaced(
-        replaced(kStudy, "    <run id=\"a\" geo_mod=\"0.5\" mat_mod=\"0.5\" m=\"5\" candidates=\"3\" seed=\"1\"/>\n", ""),
+        replaced(kStudy, "    <run id=\"a\" geo_mod=\"0.5\" mat_mod=\"0.5\" m=\"5\" candidates=\"3\" seed=\"1\"/>\n",
+                 ""),
         "    <run id=\"b\" geo_mod=\"1.5\" mat_mod=\"0\" m=\"7\" candidates=\"4\" seed=\"9007199254740992\"/>\n", "");
     EXPECT_EQ(errorOf(no_runs), "study.xml:6: a study needs at least one <run>");
 }
@@ -156,7 +158,8 @@ TEST(StudyReader, BaseModelProblems) {
     }
 
     // Broken: the error names the model's own file and line.
-    std::ofstream((dir / "base.xml").string()) << "<?xml version=\"1.0\"?>\n<ankle_model>\n  <units/>\n</ankle_model>\n";
+    std::ofstream((dir / "base.xml").string())
+        << "<?xml version=\"1.0\"?>\n<ankle_model>\n  <units/>\n</ankle_model>\n";
     try {
         readStudyFile(study);
         FAIL() << "no error";

@@ -70,8 +70,7 @@ Synthetic synthetic() {
     st.base_model_file = "planar_ankle.xml";
     st.base = readModelString(defaultModelXml(), defaultModelName());
     st.runs = {{"1", 0.5, 0.5, 5, 5, 1, 0}, {"2", 1.5, 0.5, 6, 3, 2, 0}, {"3", 1.5, 0.5, 7, 1, 3, 0}};
-    const std::vector<std::string> approaches = {"strain-free", "2% shortening", "random #0", "random #1",
-                                                 "random #2"};
+    const std::vector<std::string> approaches = {"strain-free", "2% shortening", "random #0", "random #1", "random #2"};
     const Load& load = st.base.load;
 
     auto accepted = [&](int run, int index) {
@@ -140,8 +139,8 @@ Synthetic synthetic() {
         rs.accepted = run == 0 ? 4 : run == 1 ? 3 : 0;
         if (rs.accepted > 0) {
             for (std::size_t i = 0; i < ligaments.size(); ++i)
-                rs.prestrain.push_back({ligaments[i], 0.11 * (i + 1) + 0.003 + run, 1.2 * (i + 1) + 0.031 + run,
-                                        i == 1 ? 0.25 : 0});
+                rs.prestrain.push_back(
+                    {ligaments[i], 0.11 * (i + 1) + 0.003 + run, 1.2 * (i + 1) + 0.031 + run, i == 1 ? 0.25 : 0});
             for (std::size_t a = 0; a < approaches.size(); ++a)
                 rs.error_deg.push_back({approaches[a], 1.004 + 0.25 * a + run, 2.346 + 0.5 * a + run});
         }
@@ -187,19 +186,21 @@ TEST(StudyReport, TablesHoldOurNumbersAndThePapersBeside) {
     EXPECT_TRUE(has(md, "## Table 2"));
     EXPECT_TRUE(has(md, "| id | | ATF [%] | ATT [%] | TC [%] | CF [%] | PTT [%] | PTF [%] |"));
     // ATF is our 4th ligament: 0.443/4.831; ATT 0.113/1.231; TC 0.223/2.431 ...
-    EXPECT_TRUE(has(md, "| 1 | ours mean/max | 0.44/4.83 | 0.11/1.23 | 0.22/2.43 | 0.55/6.03 | 0.33/3.63 | 0.66/7.23 |"))
+    EXPECT_TRUE(
+        has(md, "| 1 | ours mean/max | 0.44/4.83 | 0.11/1.23 | 0.22/2.43 | 0.55/6.03 | 0.33/3.63 | 0.66/7.23 |"))
         << md;
     EXPECT_TRUE(has(md, "| | ours slack | 0 % | 0 % | 25 % | 0 % | 0 % | 0 % |"));
     EXPECT_TRUE(has(md, "| | paper mean/max | 1.5/5.3 | 0.8/4.1 | 1.2/3.1 | 1.3/2.8 | 1.0/5.8 | 1.6/6.7 |"));
     EXPECT_TRUE(has(md, "| 2 | ours mean/max | 1.44/5.83 | 1.11/2.23 |"));
-    EXPECT_TRUE(has(md, "| | paper mean/max | – | – | – | – | – | – |"));  // run 2 matches no paper run
+    EXPECT_TRUE(has(md, "| | paper mean/max | – | – | – | – | – | – |"));   // run 2 matches no paper run
     EXPECT_TRUE(has(md, "| 3 | ours mean/max | – | – | – | – | – | – |"));  // run 3 has no accepted model
     EXPECT_TRUE(has(md, "| | paper mean/max | 2.2/6.7 | 1.1/10.2 | 1.6/4.2 | 1.8/4.3 | 1.3/8.5 | 2.6/11.6 |"));
 
     // Table 3.
     EXPECT_TRUE(has(md, "## Table 3"));
-    EXPECT_TRUE(has(md, "| id | | strain-free [deg] | 2% shortening [deg] | random #0 [deg] | random #1 [deg] | "
-                        "random #2 [deg] |"));
+    EXPECT_TRUE(has(md,
+                    "| id | | strain-free [deg] | 2% shortening [deg] | random #0 [deg] | random #1 [deg] | "
+                    "random #2 [deg] |"));
     EXPECT_TRUE(has(md, "| 1 | ours avg | 1.00 | 1.25 | 1.50 | 1.75 | 2.00 |")) << md;
     EXPECT_TRUE(has(md, "| | ours max | 2.35 | 2.85 | 3.35 | 3.85 | 4.35 |"));
     EXPECT_TRUE(has(md, "| | paper avg | 1.32 | 2.05 | 1.11 | 1.40 | 1.12 |"));

@@ -42,9 +42,8 @@ std::string slurp(const fs::path& p) {
 class StudyDirectory : public ::testing::Test {
 protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() /
-                ("ankle_study_run_" + std::to_string(::getpid()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        root_ = fs::temp_directory_path() / ("ankle_study_run_" + std::to_string(::getpid()) + "_" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(root_);
         fs::create_directories(root_);
     }
@@ -203,8 +202,7 @@ TEST_F(StudyDirectory, SummaryHasEveryField) {
     EXPECT_DOUBLE_EQ(s.at("success_ratio").asNumber(), accepted / 12.0);
     EXPECT_EQ(s.at("seeds").asNumbers(), (std::vector<double>{11, 12}));
     const std::vector<std::string> ligaments = {"ATT", "TC", "PTT", "ATF", "CF", "PTF"};
-    const std::vector<std::string> approaches = {"strain-free", "2% shortening", "random #0", "random #1",
-                                                 "random #2"};
+    const std::vector<std::string> approaches = {"strain-free", "2% shortening", "random #0", "random #1", "random #2"};
     const auto& runs = s.at("runs").asArray();
     ASSERT_EQ(runs.size(), 2u);
     int sum_accepted = 0;
@@ -345,7 +343,8 @@ TEST(StudyRecords, ARejectedGeometryRecordsItsReason) {
 }
 
 TEST(JsonReader, ParsesWhatTheWriterWrites) {
-    const JsonValue v = parseJson(R"({"a": [1, -2.5e-3, 1.7976931348623157e308], "s": "x\"\\\n\u00e9", "t": true, "n": null})");
+    const JsonValue v =
+        parseJson(R"({"a": [1, -2.5e-3, 1.7976931348623157e308], "s": "x\"\\\n\u00e9", "t": true, "n": null})");
     EXPECT_EQ(v.at("a").asNumbers(), (std::vector<double>{1, -2.5e-3, 1.7976931348623157e308}));
     EXPECT_EQ(v.at("s").asString(), "x\"\\\n\xC3\xA9");
     EXPECT_TRUE(v.at("t").asBool());

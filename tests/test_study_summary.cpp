@@ -49,8 +49,11 @@ CandidateRecord rejected(int run, int index, const std::string& reason, const st
 }
 
 std::vector<CandidateRecord> records() {
-    return {accepted(0, 0, 0.02, 1.0), accepted(0, 1, -0.01, 3.0), rejected(0, 2, "unstable", "reference"),
-            accepted(1, 0, 0.04, 2.0), rejected(1, 1, "no_convergence", "2% shortening"),
+    return {accepted(0, 0, 0.02, 1.0),
+            accepted(0, 1, -0.01, 3.0),
+            rejected(0, 2, "unstable", "reference"),
+            accepted(1, 0, 0.04, 2.0),
+            rejected(1, 1, "no_convergence", "2% shortening"),
             rejected(1, 2, "no_convergence", "2% shortening")};
 }
 

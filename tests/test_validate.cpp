@@ -32,8 +32,9 @@ TEST(Validate, BodiesAndJoint) {
     EXPECT_NE(refusal([](ModelDescription& m) { m.bodies[1].fixed = true; }).find("exactly one body must be fixed"),
               std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.bodies.pop_back(); }).find("exactly two bodies"), std::string::npos);
-    EXPECT_NE(refusal([](ModelDescription& m) { std::swap(m.joint.parent, m.joint.child); }).find("must be the fixed body"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal([](ModelDescription& m) { std::swap(m.joint.parent, m.joint.child); }).find("must be the fixed body"),
+        std::string::npos);
 }
 
 TEST(Validate, LigamentsNameTheirLine) {
@@ -42,8 +43,9 @@ TEST(Validate, LigamentsNameTheirLine) {
     const std::string what = refusal([](ModelDescription& m) { m.ligaments[2].name = m.ligaments[1].name; }, &line);
     EXPECT_NE(what.find("duplicate ligament name"), std::string::npos) << what;
     EXPECT_EQ(line, ref.ligaments[2].line);
-    EXPECT_NE(refusal([](ModelDescription& m) { m.ligaments[0].insertion.body = m.ligaments[0].origin.body; })
-                  .find("must connect the two bodies"),
+    EXPECT_NE(refusal([](ModelDescription& m) {
+                  m.ligaments[0].insertion.body = m.ligaments[0].origin.body;
+              }).find("must connect the two bodies"),
               std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.ligaments[0].origin.body = "femur"; }).find("unknown body 'femur'"),
               std::string::npos);
@@ -56,24 +58,29 @@ TEST(Validate, LigamentsNameTheirLine) {
 }
 
 TEST(Validate, Contacts) {
-    EXPECT_NE(refusal([](ModelDescription& m) { m.contacts[1].name = m.contacts[0].name; }).find("duplicate contact name"),
-              std::string::npos);
-    EXPECT_NE(refusal([](ModelDescription& m) { m.contacts[0].first.concave = m.contacts[0].second.concave = true; })
-                  .find("two concave spheres"),
+    EXPECT_NE(
+        refusal([](ModelDescription& m) { m.contacts[1].name = m.contacts[0].name; }).find("duplicate contact name"),
+        std::string::npos);
+    EXPECT_NE(refusal([](ModelDescription& m) {
+                  m.contacts[0].first.concave = m.contacts[0].second.concave = true;
+              }).find("two concave spheres"),
               std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.contacts[0].first.nu = 0.5; }).find("nu must lie in (-1, 0.5)"),
               std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.contacts[0].first.E_MPa = 0; }).find("must be > 0"),
               std::string::npos);
-    EXPECT_NE(refusal([](ModelDescription& m) { m.contacts[0].second.body = m.contacts[0].first.body; })
-                  .find("must connect the two bodies"),
+    EXPECT_NE(refusal([](ModelDescription& m) {
+                  m.contacts[0].second.body = m.contacts[0].first.body;
+              }).find("must connect the two bodies"),
               std::string::npos);
 }
 
 TEST(Validate, LoadAndSolver) {
-    EXPECT_NE(refusal([](ModelDescription& m) { m.load.moment_min_Nm = 6; }).find("must not exceed"), std::string::npos);
+    EXPECT_NE(refusal([](ModelDescription& m) { m.load.moment_min_Nm = 6; }).find("must not exceed"),
+              std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.load.steps = 1; }).find("at least 2"), std::string::npos);
-    EXPECT_NE(refusal([](ModelDescription& m) { m.load.steps = kMaxLoadSteps + 1; }).find("at most"), std::string::npos);
+    EXPECT_NE(refusal([](ModelDescription& m) { m.load.steps = kMaxLoadSteps + 1; }).find("at most"),
+              std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.load.sweep_axis.setZero(); }).find("must not be zero"),
               std::string::npos);
     EXPECT_NE(refusal([](ModelDescription& m) { m.load.sweep_axis = Eigen::Vector3d::UnitX(); }).find("along z only"),

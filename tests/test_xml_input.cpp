@@ -58,9 +58,8 @@ TEST(CharacterReferences, EveryReferenceThatIsNotAnXmlCharacterIsRefused) {
 }
 
 TEST(CharacterReferences, AllowedReferencesAndReferencesInCommentsAreRead) {
-    const ModelDescription m =
-        readModelString(with("name=\"ATT\"", "name=\"&#65;&#x54;&#x0054;\"") + "<!-- &#0; is not decoded here -->\n",
-                        "m.xml");
+    const ModelDescription m = readModelString(
+        with("name=\"ATT\"", "name=\"&#65;&#x54;&#x0054;\"") + "<!-- &#0; is not decoded here -->\n", "m.xml");
     EXPECT_EQ(m.ligaments.front().name, "ATT");
     // Not a reference in tinyxml2's grammar (upper-case X): it stays text, and a name may hold it.
     EXPECT_EQ(readModelString(with("name=\"ATT\"", "name=\"ATT&amp;#X0;\""), "m.xml").ligaments.front().name,

@@ -72,10 +72,8 @@ TEST_F(PlanarReference, EveryPointMeetsTheTolerance) {
         EXPECT_TRUE(p.equilibrium.solved) << "M = " << p.moment_Nm;
         EXPECT_LT(p.equilibrium.residual, model_.solver.tolerance) << "M = " << p.moment_Nm;
         // Stable everywhere; at M = 0 the rest's one-sided stiffness has a zero eigenvalue.
-        if (p.moment_Nm != 0)
-            EXPECT_GT(p.equilibrium.min_eigenvalue, 0) << "M = " << p.moment_Nm;
-        else
-            EXPECT_GE(p.equilibrium.min_eigenvalue, 0);
+        if (p.moment_Nm != 0) EXPECT_GT(p.equilibrium.min_eigenvalue, 0) << "M = " << p.moment_Nm;
+        else EXPECT_GE(p.equilibrium.min_eigenvalue, 0);
     }
 }
 

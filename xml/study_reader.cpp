@@ -66,8 +66,8 @@ private:
             text = load_base_(resolved);
         } catch (const InputError& err) {
             // The file itself is unusable: say so at the study's line that names it.
-            xml::fail(file_, e, "cannot read the base model '" + s.base_model_file + "' (" + resolved + "): " +
-                                    err.message());
+            xml::fail(file_, e,
+                      "cannot read the base model '" + s.base_model_file + "' (" + resolved + "): " + err.message());
         }
         // Errors inside the base model name its own file and line.
         s.base = readModelString(text.xml, text.name);
@@ -89,14 +89,16 @@ private:
         const std::vector<const XMLElement*> declared = xml::children(e, "approach");
         if (xml::hasAttribute(e, "random")) {
             if (!declared.empty())
-                xml::fail(file_, e, "<approaches random=\"N\"> is the old form; declare the random approaches as "
-                                    "<approach name=\"random\" random=\"eq2\" count=\"N\"/> beside the others");
+                xml::fail(file_, e,
+                          "<approaches random=\"N\"> is the old form; declare the random approaches as "
+                          "<approach name=\"random\" random=\"eq2\" count=\"N\"/> beside the others");
             xml::checkAttributes(file_, e, {"random"});
             xml::checkChildren(file_, e, {});
             const int n = xml::optionalInt(file_, e, "random", 3);
             if (n < 0 || n > kMaxRandomApproaches)
-                xml::fail(file_, e, "the number of random approaches must lie in [0, " +
-                                        std::to_string(kMaxRandomApproaches) + "] (got " + std::to_string(n) + ")");
+                xml::fail(file_, e,
+                          "the number of random approaches must lie in [0, " + std::to_string(kMaxRandomApproaches) +
+                              "] (got " + std::to_string(n) + ")");
             s.approaches = classicApproaches(n, e.GetLineNum());
             return;
         }
@@ -120,8 +122,9 @@ private:
             tags += (tags.empty() ? "" : ", ") + tag;
             if (!xml::hasAttribute(e, tag.c_str())) continue;
             if (kind)
-                xml::fail(file_, e, "approach '" + a.name + "' has two kinds, " + kind->spec().tag + " and " + tag +
-                                        ": give exactly one");
+                xml::fail(file_, e,
+                          "approach '" + a.name + "' has two kinds, " + kind->spec().tag + " and " + tag +
+                              ": give exactly one");
             kind = k;
         }
         if (!kind) xml::fail(file_, e, "approach '" + a.name + "' has no kind: give one of " + tags);
@@ -160,12 +163,14 @@ private:
             if (n == "name" || n == spec.tag || spec.find(n)) continue;
             for (const ApproachKind* other : approachKinds())
                 if (other->spec().find(n))
-                    xml::fail(file_, e, "approach '" + name + "': " + n + " belongs to a " + other->spec().tag +
-                                            " approach, not to a " + spec.tag + " one");
+                    xml::fail(file_, e,
+                              "approach '" + name + "': " + n + " belongs to a " + other->spec().tag +
+                                  " approach, not to a " + spec.tag + " one");
             std::string known = "name, " + spec.tag;
             for (const ParameterSpec& p : spec.parameters)
                 if (p.name != spec.tag) known += ", " + p.name;
-            xml::fail(file_, e, "unknown attribute '" + n + "' on <approach> (known for " + spec.tag + ": " + known + ")");
+            xml::fail(file_, e,
+                      "unknown attribute '" + n + "' on <approach> (known for " + spec.tag + ": " + known + ")");
         }
     }
 
@@ -179,7 +184,8 @@ private:
             if (!ids.insert(run.id).second) xml::fail(file_, *r, "duplicate run id '" + run.id + "'");
             total += run.candidates;
             // Candidates are numbered across the runs (for --shard) with an int.
-            if (total > INT_MAX) xml::fail(file_, *r, "the study has more than " + std::to_string(INT_MAX) + " candidates");
+            if (total > INT_MAX)
+                xml::fail(file_, *r, "the study has more than " + std::to_string(INT_MAX) + " candidates");
             s.runs.push_back(run);
         }
         if (s.runs.empty()) xml::fail(file_, e, "a study needs at least one <run>");

@@ -115,28 +115,19 @@ bool parseBool(const std::string& file, const tinyxml2::XMLElement& element, con
 // tinyxml2's error names are exact but cryptic; say what they mean.
 std::string explain(tinyxml2::XMLError error) {
     switch (error) {
-        case tinyxml2::XML_ERROR_PARSING_ELEMENT:
-            return "a start or end tag is malformed";
+        case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "a start or end tag is malformed";
         case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
             return "an attribute is malformed (values must be quoted, names must not repeat)";
-        case tinyxml2::XML_ERROR_PARSING_TEXT:
-            return "text is malformed or outside the root element";
-        case tinyxml2::XML_ERROR_PARSING_CDATA:
-            return "a CDATA section is not closed";
-        case tinyxml2::XML_ERROR_PARSING_COMMENT:
-            return "a comment is not closed with -->";
-        case tinyxml2::XML_ERROR_PARSING_DECLARATION:
-            return "the <?xml ...?> declaration is malformed";
-        case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
-            return "a <!...> construct is malformed";
+        case tinyxml2::XML_ERROR_PARSING_TEXT: return "text is malformed or outside the root element";
+        case tinyxml2::XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed";
+        case tinyxml2::XML_ERROR_PARSING_COMMENT: return "a comment is not closed with -->";
+        case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "the <?xml ...?> declaration is malformed";
+        case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "a <!...> construct is malformed";
         case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
             return "an element is not closed, or is closed by the wrong end tag";
-        case tinyxml2::XML_ERROR_PARSING:
-            return "the document ends before all elements are closed";
-        case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
-            return "elements are nested too deeply";
-        default:
-            return "the document cannot be parsed";
+        case tinyxml2::XML_ERROR_PARSING: return "the document ends before all elements are closed";
+        case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
+        default: return "the document cannot be parsed";
     }
 }
 
@@ -199,7 +190,8 @@ void checkCharacterReferences(const std::string& text, const std::string& file) 
                 }
             }
             if (j < text.size() && text[j] == ';' && (!digits || too_large || !xmlChar(value))) {
-                const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+                const int line =
+                    1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
                 throw InputError(file, line,
                                  "malformed XML: the character reference '" + excerpt(text.substr(i, j + 1 - i)) +
                                      "' does not stand for a character that XML allows");
@@ -259,11 +251,11 @@ const tinyxml2::XMLElement& parseDocument(tinyxml2::XMLDocument& doc, const std:
     if (error != tinyxml2::XML_SUCCESS) {
         // A file cut short (a copy or a generator that died) fails on its last line,
         // in whatever construct the cut fell; say so rather than only what broke.
-        const int last_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')) -
-                              (text.back() == '\n' ? 1 : 0);
+        const int last_line =
+            1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')) - (text.back() == '\n' ? 1 : 0);
         const std::string_view end = trimmed(text);
-        const bool cut_short = doc.ErrorLineNum() == last_line && text.find('<') != std::string::npos &&
-                               !end.empty() && end.back() != '>';
+        const bool cut_short =
+            doc.ErrorLineNum() == last_line && text.find('<') != std::string::npos && !end.empty() && end.back() != '>';
         throw InputError(file, doc.ErrorLineNum(),
                          "malformed XML: " + explain(error) + detail(doc) +
                              (cut_short ? "; the file ends on this line: is it truncated?" : ""));
@@ -301,7 +293,8 @@ void checkAttributes(const std::string& file, const tinyxml2::XMLElement& elemen
         if (found) continue;
         std::string list;
         for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(file, element, "unknown attribute '" + std::string(a->Name()) + "' on " + tag(element) + " (known: " + list + ")");
+        fail(file, element,
+             "unknown attribute '" + std::string(a->Name()) + "' on " + tag(element) + " (known: " + list + ")");
     }
 }
 
@@ -357,7 +350,8 @@ std::string requiredString(const std::string& file, const tinyxml2::XMLElement& 
     return v;
 }
 
-std::string optionalString(const std::string& file, const tinyxml2::XMLElement& element, const char* name,
+// Takes the file like its siblings, though no string can be wrong.
+std::string optionalString(const std::string& /*file*/, const tinyxml2::XMLElement& element, const char* name,
                            const std::string& fallback) {
     const char* v = rawValue(element, name);
     return v ? std::string(v) : fallback;

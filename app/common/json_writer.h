@@ -24,7 +24,9 @@ public:
     JsonWriter& value(const char* v) { return value(std::string(v)); }
     JsonWriter& null();
     template <typename T>
-    JsonWriter& field(const std::string& k, const T& v) { return key(k).value(v); }
+    JsonWriter& field(const std::string& k, const T& v) {
+        return key(k).value(v);
+    }
 
     const std::string& str() const { return out_; }
 

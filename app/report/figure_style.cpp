@@ -21,8 +21,6 @@ std::string translucent(const std::string& rgb_hash, double opacity) {
     return std::string("#") + buf + rgb_hash.substr(1);
 }
 
-double opacityFor(std::size_t lines) {
-    return std::clamp(2.0 / std::sqrt(std::max<std::size_t>(lines, 1)), 0.08, 0.7);
-}
+double opacityFor(std::size_t lines) { return std::clamp(2.0 / std::sqrt(std::max<std::size_t>(lines, 1)), 0.08, 0.7); }
 
 }  // namespace ankle::report

@@ -23,8 +23,8 @@ std::string commonStyle() {
 
 std::string FigureWriter::data(const std::string& content) {
     // The figure's stem in the name: figures are drawn concurrently, each with its writer.
-    const std::string path = dir_ + "/.data." + std::to_string(::getpid()) + "." + stem_ + "." +
-                             std::to_string(counter_++) + ".dat";
+    const std::string path =
+        dir_ + "/.data." + std::to_string(::getpid()) + "." + stem_ + "." + std::to_string(counter_++) + ".dat";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << content;
     out.close();
@@ -37,7 +37,8 @@ FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
     FigureOutcome outcome{"figures/" + plan.stem + term_.extension, plan.title, plan.caption, false, {}, {}};
     const std::string final_path = dir_ + "/" + plan.stem + term_.extension;
     // gnuplot writes a scratch image; only a complete one is copied into place.
-    const std::string scratch_path = dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + term_.extension;
+    const std::string scratch_path =
+        dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + term_.extension;
     data_error_.clear();
     stem_ = plan.stem;
     std::string script;

@@ -16,10 +16,10 @@ struct GnuplotTerminal {
 };
 
 struct GnuplotRun {
-    bool ok = false;        // started, exited with status 0 within the time limit
-    int exit_status = -1;   // the exit status, or -1 if it did not exit normally
-    std::string output;     // what it wrote on stdout and stderr (the last few kB)
-    std::string error;      // when !ok: a one-line explanation (the details are in `output`)
+    bool ok = false;       // started, exited with status 0 within the time limit
+    int exit_status = -1;  // the exit status, or -1 if it did not exit normally
+    std::string output;    // what it wrote on stdout and stderr (the last few kB)
+    std::string error;     // when !ok: a one-line explanation (the details are in `output`)
 };
 
 // Runs `gnuplot` from PATH with `script` on its standard input; its stdout and stderr

@@ -35,7 +35,6 @@ std::vector<RunRow> runRows(const StudyDescription& study, const StudySummary& s
     return rows;
 }
 
-
 std::vector<GeoGroup> geoGroups(const std::vector<RunRow>& rows) {
     std::vector<GeoGroup> groups;
     for (int r = 0; r < static_cast<int>(rows.size()); ++r) {

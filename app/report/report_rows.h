@@ -17,9 +17,7 @@ struct RunRow {
     const RunSummary* summary = nullptr;
     int paper = -1;  // row of the paper's tables, or -1
     std::string label() const { return "run " + id; }
-    std::string params() const {
-        return "geo ±" + param(geo) + " mm, mat ±" + param(mat) + " %, m = " + param(m);
-    }
+    std::string params() const { return "geo ±" + param(geo) + " mm, mat ±" + param(mat) + " %, m = " + param(m); }
 };
 
 std::vector<RunRow> runRows(const StudyDescription& study, const StudySummary& summary);

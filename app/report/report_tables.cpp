@@ -93,7 +93,8 @@ std::string runsTable(const StudySummary& summary, const std::vector<RunRow>& ro
     return md.str();
 }
 
-std::string prestrainTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows) {
+std::string prestrainTable(const StudyDescription& study, const StudySummary& summary,
+                           const std::vector<RunRow>& rows) {
     std::ostringstream md;
     const std::vector<std::string> ligaments = ligamentList(study, summary);
     // Table 2.
@@ -148,8 +149,8 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
     md << "\n";
     for (const RunRow& r : rows) {
         for (int which = 0; which < 6; ++which) {
-            static const char* const kLabels[] = {"ours avg", "ours max", "paper avg", "paper max", "ours 95 % CI",
-                                                  "ours closest"};
+            static const char* const kLabels[] = {"ours avg",  "ours max",     "paper avg",
+                                                  "paper max", "ours 95 % CI", "ours closest"};
             md << (which == 0 ? "| " + cell(r.id) + " | " : std::string("| | ")) << kLabels[which] << " |";
             for (const std::string& a : approaches) {
                 std::string v = kDash;
@@ -173,7 +174,8 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
     return md.str();
 }
 
-std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows) {
+std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary,
+                             const std::vector<RunRow>& rows) {
     std::ostringstream md;
     const std::vector<std::string> approaches = approachList(study, summary);
     md << "## Neutral zones: how much of the error the rest rule decides\n\n"

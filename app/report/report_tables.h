@@ -18,7 +18,8 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
 // Which approach comes closest and which is worst, ours beside the paper's.
 // The neutral zones: per run and approach, how many variants have one, and the error's
 // range as the rests slide across them.
-std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows);
+std::string neutralZoneTable(const StudyDescription& study, const StudySummary& summary,
+                             const std::vector<RunRow>& rows);
 
 std::string paperFindings(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows);
 // The rejected candidates by reason and variant.

@@ -15,8 +15,9 @@ FigurePlan sensitivityFigure(const SensitivityPlan& plan, const std::vector<Outp
     FigurePlan fig;
     fig.stem = "sensitivity";
     fig.title = "Sobol indices of " + run_label + " (N = " + std::to_string(plan.samples) + ")";
-    fig.caption = "Per output, each input group's first-order (S1, solid) and total (ST, light) Sobol index, with "
-                  "95 % bootstrap intervals; Saltelli sampling, Jansen estimators.";
+    fig.caption =
+        "Per output, each input group's first-order (S1, solid) and total (ST, light) Sobol index, with "
+        "95 % bootstrap intervals; Saltelli sampling, Jansen estimators.";
     const int n = std::max<int>(1, static_cast<int>(result.size()));
     const int cols = std::min(n, 2), lines = (n + cols - 1) / cols;
     const int k = static_cast<int>(plan.groups.size());
@@ -31,7 +32,8 @@ FigurePlan sensitivityFigure(const SensitivityPlan& plan, const std::vector<Outp
         for (const OutputSensitivity& r : result) {
             s << "set title " << gnuplotQuote(r.output + " (" + std::to_string(r.used) + " base samples)") << "\n";
             if (r.used < 2) {
-                s << "set label 1 'too few accepted samples' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+                s << "set label 1 'too few accepted samples' at graph 0.5,0.5 center\nplot NaN notitle\nunset label "
+                     "1\n";
                 continue;
             }
             std::ostringstream d;

@@ -62,8 +62,8 @@ FigurePlan meanIntervalFigure(const std::vector<RunRow>& rows) {
                 const ApproachError* e = findError(rows[r], names[k]);
                 if (!e || !std::isfinite(e->avg_deg)) continue;
                 ++points;
-                d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg_deg) << ' ' << num(e->ci95_lo_deg)
-                  << ' ' << num(e->ci95_hi_deg) << '\n';
+                d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg_deg) << ' ' << num(e->ci95_lo_deg) << ' '
+                  << num(e->ci95_hi_deg) << '\n';
             }
             files.push_back(w.data(d.str()));
         }
@@ -73,8 +73,9 @@ FigurePlan meanIntervalFigure(const std::vector<RunRow>& rows) {
         }
         s << "plot ";
         for (int k = 0; k < k_count; ++k)
-            s << (k ? ", \\\n     " : "") << gnuplotQuote(files[k]) << " using 1:2:3:4 with yerrorbars pt 7 lw 2 lc rgb '"
-              << colour(k) << "' title " << gnuplotQuote(names[k]);
+            s << (k ? ", \\\n     " : "") << gnuplotQuote(files[k])
+              << " using 1:2:3:4 with yerrorbars pt 7 lw 2 lc rgb '" << colour(k) << "' title "
+              << gnuplotQuote(names[k]);
         if (k_count == 0) s << "NaN notitle";
         s << "\n";
         return s.str();
@@ -126,8 +127,7 @@ FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
             s << "set xrange [-0.5:" << num(k - 0.5) << "]\nset yrange [" << num(k - 0.5) << ":-0.5]\n"
               << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
             const std::string f = gnuplotQuote(w.data(d.str()));
-            s << "plot " << f << " using 1:2:3 with image, " << f
-              << " using 1:2:4 with labels font ',11'\n";
+            s << "plot " << f << " using 1:2:3 with image, " << f << " using 1:2:4 with labels font ',11'\n";
         }
         s << "unset multiplot\n";
         return s.str();
@@ -179,8 +179,9 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
                 files.push_back(count > 0 ? w.data(d.str()) : "");
             }
             const bool empty = std::all_of(files.begin(), files.end(), [](const std::string& f) { return f.empty(); });
-            s << (empty ? "set xrange [0:1]\nset yrange [0:1]\nset label 1 'no accepted models' at graph 0.5,0.5 center\n"
-                        : "set xrange [*:*]\nset yrange [0:*]\nunset label 1\n");
+            s << (empty
+                      ? "set xrange [0:1]\nset yrange [0:1]\nset label 1 'no accepted models' at graph 0.5,0.5 center\n"
+                      : "set xrange [*:*]\nset yrange [0:*]\nunset label 1\n");
             s << "plot ";
             bool first = true;
             for (std::size_t k = 0; k < names.size(); ++k) {

@@ -18,13 +18,13 @@ std::string pct(double share) { return std::isfinite(share) ? fixed(100 * share,
 struct Oriented {
     std::string closer, other;
     double diff = 0, lo = 0, hi = 0;  // how much closer [deg], > 0
-    double share = 0;                  // share of models on which `closer` is closer
+    double share = 0;                 // share of models on which `closer` is closer
     double other_share = 0;
 };
 
 Oriented orient(const PairComparison& c) {
-    if (c.mean_diff_deg <= 0) return {c.a, c.b, -c.mean_diff_deg, -c.ci95_hi_deg, -c.ci95_lo_deg, c.a_better_share,
-                                      c.b_better_share};
+    if (c.mean_diff_deg <= 0)
+        return {c.a, c.b, -c.mean_diff_deg, -c.ci95_hi_deg, -c.ci95_lo_deg, c.a_better_share, c.b_better_share};
     return {c.b, c.a, c.mean_diff_deg, c.ci95_lo_deg, c.ci95_hi_deg, c.b_better_share, c.a_better_share};
 }
 
@@ -60,9 +60,8 @@ std::string sentence(const RunRow& r, const PairComparison& c) {
     } else {
         s << "the Holm-adjusted Wilcoxon test rejects equality of *" << o.closer << "* and *" << o.other << "* ("
           << tests << "), but the interval of the mean difference, " << degrees(o.diff) << " " << interval(o.lo, o.hi)
-          << ", includes 0: the signed ranks and the mean disagree, as a skewed difference can make them (*"
-          << o.closer << "* closer on " << pct(o.share) << " of models, *" << o.other << "* on "
-          << pct(o.other_share) << ").";
+          << ", includes 0: the signed ranks and the mean disagree, as a skewed difference can make them (*" << o.closer
+          << "* closer on " << pct(o.share) << " of models, *" << o.other << "* on " << pct(o.other_share) << ").";
     }
     return s.str();
 }
@@ -170,8 +169,9 @@ std::string paperClaimVerdict(const std::vector<RunRow>& rows) {
             else if (significant(c) && excludesZero(c)) v = d < 0 ? "holds" : "contradicted: 2 % shortening is closer";
             else v = "undecided: the interval and the test disagree";
             md << "| " << cell(r.id) << " | "
-               << (r.paper >= 0 ? fixed(paper::kErrorAvg[r.paper][0], 2) + " / " + fixed(paper::kErrorAvg[r.paper][1], 2)
-                                : std::string(kDash))
+               << (r.paper >= 0
+                       ? fixed(paper::kErrorAvg[r.paper][0], 2) + " / " + fixed(paper::kErrorAvg[r.paper][1], 2)
+                       : std::string(kDash))
                << " | " << fixed(d, 3) << " | " << interval(lo, hi) << " | " << pValue(c.holm_p) << " | " << pct(share)
                << " | " << v << " |\n";
         }

@@ -68,9 +68,11 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
     plan.title = "Fig. 2 analogue: the accepted models in the sagittal plane";
     plan.caption =
         "The accepted models at their reference rest location, projected on the sagittal (x–y) plane of the fixed "
-        "segment, one panel per geo_mod: an evenly spread sample of at most " + std::to_string(kDrawnSample) +
+        "segment, one panel per geo_mod: an evenly spread sample of at most " +
+        std::to_string(kDrawnSample) +
         " models drawn thin (each ligament as a line from origin to insertion, medial and lateral alike; every fourth "
-        "with its contact spheres as grey circles), and around every attachment point and sphere centre the outline that "
+        "with its contact spheres as grey circles), and around every attachment point and sphere centre the outline "
+        "that "
         "holds 90 % of all the panel's models (the convex hull of the 90 % of their positions nearest the median "
         "position). The first accepted model of the panel is drawn in solid black.";
     const int panels = std::max<int>(1, static_cast<int>(groups.size()));
@@ -129,8 +131,9 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
           << "set xlabel 'x (anterior) [mm]'\nset ylabel 'y (superior) [mm]'\n"
           << "set key outside bottom center horizontal maxrows 3 samplen 2\n";
         for (std::size_t g = 0; g < groups.size(); ++g) {
-            s << "set title " << gnuplotQuote("geo_mod ±" + param(groups[g].geo) + " mm (" + groups[g].runList(rows) +
-                                              "): " + std::to_string(models[g].size()) + " accepted models")
+            s << "set title "
+              << gnuplotQuote("geo_mod ±" + param(groups[g].geo) + " mm (" + groups[g].runList(rows) +
+                              "): " + std::to_string(models[g].size()) + " accepted models")
               << "\n";
             if (models[g].empty()) {
                 s << "set label 1 'no accepted models' at graph 0.5,0.5 center\nset key off\nplot NaN notitle\n"
@@ -160,7 +163,8 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
             std::vector<std::ostringstream> ell(n_lig + 1);
             for (std::size_t k = 0; k < outlines[g].size(); ++k) {
                 const int c = outline_colour[g][k];
-                std::ostringstream& o = ell[c < 0 || c >= static_cast<int>(n_lig) ? n_lig : static_cast<std::size_t>(c)];
+                std::ostringstream& o =
+                    ell[c < 0 || c >= static_cast<int>(n_lig) ? n_lig : static_cast<std::size_t>(c)];
                 for (const auto& p : outlines[g][k]) o << num(p[0]) << ' ' << num(p[1]) << '\n';
                 o << '\n';
             }
@@ -170,20 +174,19 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
             for (std::size_t i = 0; i < n_lig; ++i)
                 s << gnuplotQuote(w.data(lig[i].str())) << " with lines lc rgb '"
                   << translucent(colour(static_cast<int>(i)), op) << "' lw 1 notitle, \\\n     ";
-            s << gnuplotQuote(w.data(circ.str())) << " using 1:2:3 with circles lc rgb '"
-              << translucent("#9a9a9a", 0.6) << "' lw 1 fs empty notitle, \\\n     "
-              << gnuplotQuote(w.data(hl_lig.str())) << " with lines lc rgb 'black' lw 2.5 notitle, \\\n     "
-              << gnuplotQuote(w.data(hl_circ.str()))
+            s << gnuplotQuote(w.data(circ.str())) << " using 1:2:3 with circles lc rgb '" << translucent("#9a9a9a", 0.6)
+              << "' lw 1 fs empty notitle, \\\n     " << gnuplotQuote(w.data(hl_lig.str()))
+              << " with lines lc rgb 'black' lw 2.5 notitle, \\\n     " << gnuplotQuote(w.data(hl_circ.str()))
               << " using 1:2:3 with circles lc rgb 'black' lw 1.5 fs empty notitle";
             for (std::size_t i = 0; i <= n_lig; ++i)
                 if (!ell[i].str().empty())
                     s << ", \\\n     " << gnuplotQuote(w.data(ell[i].str())) << " with lines lc rgb '"
                       << (i < n_lig ? colour(static_cast<int>(i)) : std::string("#505050")) << "' lw 1.5 notitle";
             for (std::size_t i = 0; i < n_lig; ++i) {
-                const std::string name =
-                    i < models[g].front()->model.ligaments.size() ? models[g].front()->model.ligaments[i].name
-                    : i < names.size()                             ? names[i]
-                                                                   : "ligament " + std::to_string(i + 1);
+                const std::string name = i < models[g].front()->model.ligaments.size()
+                                             ? models[g].front()->model.ligaments[i].name
+                                         : i < names.size() ? names[i]
+                                                            : "ligament " + std::to_string(i + 1);
                 s << ", \\\n     keyentry with lines lc rgb '" << colour(static_cast<int>(i)) << "' lw 2 title "
                   << gnuplotQuote(name);
             }
@@ -210,13 +213,12 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                           const StudySummary& summary) {
     FigurePlan plan;
     plan.stem = "responses_geo_" + fileSafe(param(group.geo)) + "mm";
-    plan.title = "Figs. 3–4 analogue: reference angular responses, geo_mod ±" +
-                 param(group.geo) + " mm";
+    plan.title = "Figs. 3–4 analogue: reference angular responses, geo_mod ±" + param(group.geo) + " mm";
     plan.caption = "The reference angular responses Δθ(M) of the accepted models of " + group.runList(rows) +
                    ", each from its own rest location, one panel per run: the shaded bands hold 90 % and 50 % of "
                    "the models at each load step (5–95 % and 25–75 % quantiles), the thick line is their median, "
-                   "thin lines are an evenly spread sample of at most " + std::to_string(kDrawnSample) +
-                   " models, and the base model's response is in black.";
+                   "thin lines are an evenly spread sample of at most " +
+                   std::to_string(kDrawnSample) + " models, and the base model's response is in black.";
     if (summary.base_response.dtheta_deg.empty()) plan.caption += " The base model's response was not available.";
     const int panels = std::max<int>(1, static_cast<int>(group.runs.size()));
     plan.width = 100 + 620 * panels;
@@ -278,9 +280,9 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
             const int r = group.runs[k];
             const Panel& p = per_run[k];
             const std::string c = colour(static_cast<int>(k));
-            s << "set title " << gnuplotQuote(rows[r].label() + ": mat ±" + param(rows[r].mat) + " %, m = " +
-                                              param(rows[r].m) + " (" + std::to_string(p.models.size()) +
-                                              " models)")
+            s << "set title "
+              << gnuplotQuote(rows[r].label() + ": mat ±" + param(rows[r].mat) + " %, m = " + param(rows[r].m) + " (" +
+                              std::to_string(p.models.size()) + " models)")
               << "\n";
             std::vector<std::string> clauses;
             if (!p.models.empty()) {
@@ -301,8 +303,8 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                                   "' fs transparent solid 0.18 noborder title '90 % of the models'");
                 clauses.push_back(b + " using 1:3:5 with filledcurves fc rgb '" + c +
                                   "' fs transparent solid 0.35 noborder title '50 % of the models'");
-                clauses.push_back(gnuplotQuote(w.data(sample.str())) + " with lines lc rgb '" +
-                                  translucent(c, 0.35) + "' lw 0.7 title " +
+                clauses.push_back(gnuplotQuote(w.data(sample.str())) + " with lines lc rgb '" + translucent(c, 0.35) +
+                                  "' lw 0.7 title " +
                                   gnuplotQuote("models (" + sampleNote(drawn.size(), p.models.size()) + ")"));
                 clauses.push_back(b + " using 1:4 with lines lc rgb '" + c + "' lw 3 title 'median'");
             } else {
@@ -333,7 +335,8 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
     plan.caption =
         "Per run, the distribution over the accepted models of each approach's error (the mean over the load steps "
         "of |Δθ_approach − Δθ_reference|, in degrees): box = quartiles with the median, whiskers = the most extreme "
-        "values within 1.5 × IQR of the box, dots = outliers (at most " + std::to_string(kDrawnOutliers) +
+        "values within 1.5 × IQR of the box, dots = outliers (at most " +
+        std::to_string(kDrawnOutliers) +
         " per box, the farthest; with fewer than 4 models the values themselves); the black disc is our mean "
         "(Table 3's avg), the red marks the paper's avg and max where the run matches one of the paper's.";
     const int n = std::max<int>(1, static_cast<int>(rows.size()));
@@ -358,8 +361,8 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const RunRow& row = rows[r];
             const std::vector<const CandidateRecord*> models = acceptedOf(sorted, {static_cast<int>(r)});
-            s << "set title " << gnuplotQuote(row.label() + ": " + row.params() + " (" +
-                                              std::to_string(models.size()) + " models)")
+            s << "set title "
+              << gnuplotQuote(row.label() + ": " + row.params() + " (" + std::to_string(models.size()) + " models)")
               << "\n";
             std::vector<std::vector<double>> errors(k_count);
             int with_errors = 0;
@@ -379,8 +382,8 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
             for (int k = 0; k < k_count; ++k) {
                 const BoxStats b = boxStats(errors[k], kDrawnOutliers);
                 if (b.count >= 4) {
-                    boxes << k + 1 << ' ' << num(b.q1) << ' ' << num(b.whisker_low) << ' ' << num(b.whisker_high)
-                          << ' ' << num(b.q3) << ' ' << num(b.median) << '\n';
+                    boxes << k + 1 << ' ' << num(b.q1) << ' ' << num(b.whisker_low) << ' ' << num(b.whisker_high) << ' '
+                          << num(b.q3) << ' ' << num(b.median) << '\n';
                     for (double v : b.outliers) dots << k + 1 << ' ' << num(v) << '\n';
                 } else {
                     for (double v : errors[k])
@@ -396,15 +399,16 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
                       << num(has_paper ? paper::kErrorAvg[row.paper][pa] : NAN) << ' '
                       << num(has_paper ? paper::kErrorMax[row.paper][pa] : NAN) << '\n';
             }
-            const std::string box_file = gnuplotQuote(w.data(boxes.str().empty() ? "0 NaN NaN NaN NaN NaN\n" : boxes.str()));
+            const std::string box_file =
+                gnuplotQuote(w.data(boxes.str().empty() ? "0 NaN NaN NaN NaN NaN\n" : boxes.str()));
             const std::string dot_file = gnuplotQuote(w.data(dots.str().empty() ? "0 NaN\n" : dots.str()));
             const std::string mark_file = gnuplotQuote(w.data(marks.str()));
             // One colour per approach: the box file's first column picks it.
             s << "plot " << box_file << " using 1:2:3:4:5:(int($1)) with candlesticks whiskerbars lc variable "
-              << "fs solid 0.35 notitle, \\\n     "
-              << box_file << " using 1:6:6:6:6:(int($1)) with candlesticks lw 2 lc variable notitle, \\\n     "
-              << dot_file << " using 1:2:(int($1)) with points pt 7 lc variable notitle, \\\n     "
-              << mark_file << " using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'our mean'";
+              << "fs solid 0.35 notitle, \\\n     " << box_file
+              << " using 1:6:6:6:6:(int($1)) with candlesticks lw 2 lc variable notitle, \\\n     " << dot_file
+              << " using 1:2:(int($1)) with points pt 7 lc variable notitle, \\\n     " << mark_file
+              << " using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'our mean'";
             if (row.paper >= 0)
                 s << ", \\\n     " << mark_file
                   << " using 1:3 with points pt 2 ps 1.8 lw 2 lc rgb '#c00000' title 'paper avg'"

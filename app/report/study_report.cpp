@@ -30,16 +30,17 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
     if (!study.source_file.empty()) md << "Study description: `" << study.source_file << "`  \n";
     md << "Base model: " << (study.base.name.empty() ? "(unnamed)" : study.base.name);
     if (!study.base_model_file.empty()) md << " (`" << study.base_model_file << "`)";
-    md << ", " << study.base.ligaments.size() << " ligaments, " << study.base.contacts.size()
-       << " contact pairs, load " << param(study.base.load.moment_min_Nm) << " to "
-       << param(study.base.load.moment_max_Nm) << " N·m in " << study.base.load.steps << " steps  \n";
+    md << ", " << study.base.ligaments.size() << " ligaments, " << study.base.contacts.size() << " contact pairs, load "
+       << param(study.base.load.moment_min_Nm) << " to " << param(study.base.load.moment_max_Nm) << " N·m in "
+       << study.base.load.steps << " steps  \n";
     std::vector<std::string> perturbed;
     if (study.perturb_geometry) perturbed.push_back("attachments and sphere centres (±geo_mod)");
     if (study.perturb_radii) perturbed.push_back("sphere radii");
     if (study.perturb_materials) perturbed.push_back("A, B and E (±mat_mod)");
     md << "Perturbed: " << (perturbed.empty() ? "nothing" : numberList(perturbed)) << ".  \n";
     std::vector<std::string> approaches;
-    for (const ApproachDescription& a : study.approaches) approaches.push_back(a.name + " (" + approachSummary(a) + ")");
+    for (const ApproachDescription& a : study.approaches)
+        approaches.push_back(a.name + " (" + approachSummary(a) + ")");
     md << "Approaches, as the study declares them: " << numberList(approaches) << ".\n\n";
     md << "The paper's values are those of A. Ciszkiewicz, *Analyzing ligament prestrain in a multibody model of "
           "an ankle joint with random sampling*, Acta of Bioengineering and Biomechanics (2024), Tables 1–3 and "
@@ -50,9 +51,8 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
           "m and geo_mod, which approach comes closest), not the numbers.\n\n";
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
-       << neutralZoneTable(study, summary, rows)
-       << paperFindings(study, summary, rows) << comparisonTable(rows) << statisticalFindings(rows)
-       << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
+       << neutralZoneTable(study, summary, rows) << paperFindings(study, summary, rows) << comparisonTable(rows)
+       << statisticalFindings(rows) << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
 
     // Figures.
     md << "## Figures\n\n";
@@ -98,8 +98,7 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
             for (std::size_t i; (i = next++) < plans.size();) {
                 figures[i] = writer.draw(plans[i]);
                 // A figure of the other format left by an earlier report would now be stale.
-                const std::string other =
-                    fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
+                const std::string other = fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
                 ::unlink(other.c_str());
             }
         };

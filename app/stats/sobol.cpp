@@ -1,6 +1,5 @@
 #include "app/stats/sobol.h"
 
-
 namespace ankle::stats {
 namespace {
 

@@ -49,8 +49,9 @@ public:
 private:
     CandidateRecord timed(const std::function<CandidateRecord()>& evaluate);
     // `gen` generated; `slack(l0)` gives the approaches' slack lengths.
-    CandidateRecord evaluateUntimed(int run, int index, GeneratedCandidate gen,
-                                    const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack);
+    CandidateRecord evaluateUntimed(
+        int run, int index, GeneratedCandidate gen,
+        const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack);
     AnkleSystem& systemFor(const ModelDescription& model);
 
     const StudyDescription& study_;

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <filesystem>
 
 #include "app/study/candidate_record_json.h"
 #include "app/study/json_reader.h"
@@ -44,8 +44,8 @@ CandidateFileContents readCandidateFile(const std::string& path, const StudyDesc
         try {
             stored.record = recordFromJson(study, parseJson(stored.line));
         } catch (const JsonError& e) {
-            throw std::runtime_error(path + ":" + std::to_string(line_number) + ": not a record of this study: " +
-                                     e.what());
+            throw std::runtime_error(path + ":" + std::to_string(line_number) +
+                                     ": not a record of this study: " + e.what());
         }
         out.records.push_back(std::move(stored));
         start = end + 1;

@@ -35,7 +35,7 @@ public:
     CandidateAppender& operator=(const CandidateAppender&) = delete;
 
     void append(const std::string& line);  // writes line + '\n' and flushes
-    void close();                           // fsyncs and closes; throws on failure
+    void close();                          // fsyncs and closes; throws on failure
 
 private:
     std::string path_;

@@ -39,10 +39,8 @@ void writeSphere(JsonWriter& w, const Sphere& s) {
 
 void writeOptionalString(JsonWriter& w, const char* key, const std::string& s) {
     w.key(key);
-    if (s.empty())
-        w.null();
-    else
-        w.value(s);
+    if (s.empty()) w.null();
+    else w.value(s);
 }
 
 Eigen::Vector3d readPoint(const JsonValue& v) {
@@ -98,7 +96,8 @@ void writeZone(JsonWriter& w, const ZoneBounds& z, bool free_joint) {
     }
     const std::vector<std::string> names = zoneCoordinateNames(free_joint);
     w.beginObject();
-    for (size_t k = 0; k < names.size(); ++k) w.key(names[k]).beginArray().value(z.lo.at(k)).value(z.hi.at(k)).endArray();
+    for (size_t k = 0; k < names.size(); ++k)
+        w.key(names[k]).beginArray().value(z.lo.at(k)).value(z.hi.at(k)).endArray();
     w.endObject();
 }
 
@@ -222,15 +221,11 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.key("neutral_zone");
         writeZone(w, k < r.approach_zone.size() ? r.approach_zone[k] : ZoneBounds{}, free_joint);
         w.key("error_deg");
-        if (ok)
-            w.value(r.error_deg.at(solved));
-        else
-            w.null();
+        if (ok) w.value(r.error_deg.at(solved));
+        else w.null();
         w.key("error_range_deg");
-        if (ok && solved < r.error_range_deg.size())
-            writeNumbers(w, r.error_range_deg[solved]);
-        else
-            w.null();
+        if (ok && solved < r.error_range_deg.size()) writeNumbers(w, r.error_range_deg[solved]);
+        else w.null();
         solved += ok;
         w.key("stats");
         writeStats(w, r.approach_stats.at(k));
@@ -248,8 +243,9 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
     r.index = v.at("index").asInt();
     if (r.run < 0 || r.run >= static_cast<int>(study.runs.size())) throw JsonError("run out of range");
     const StudyRun& run = study.runs[r.run];
-    if (v.at("run_id").asString() != run.id) throw JsonError("run id '" + v.at("run_id").asString() + "' is not run " +
-                                                             std::to_string(r.run) + " of the study");
+    if (v.at("run_id").asString() != run.id)
+        throw JsonError("run id '" + v.at("run_id").asString() + "' is not run " + std::to_string(r.run) +
+                        " of the study");
     if (r.index < 0 || r.index >= run.candidates) throw JsonError("candidate index out of range");
     r.accepted = v.at("accepted").asBool();
     r.reject_reason = optionalString(v.at("reject_reason"));
@@ -262,10 +258,12 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
     for (size_t i = 0; i < ligaments.size(); ++i) {
         const JsonValue& lv = ligaments[i];
         Ligament& l = r.model.ligaments[i];
-        if (lv.at("name").asString() != l.name) throw JsonError("ligament '" + lv.at("name").asString() + "' is not '" + l.name + "'");
+        if (lv.at("name").asString() != l.name)
+            throw JsonError("ligament '" + lv.at("name").asString() + "' is not '" + l.name + "'");
         l.origin.point_mm = readPoint(lv.at("origin_mm"));
         l.insertion.point_mm = readPoint(lv.at("insertion_mm"));
-        for (const ParameterSpec* p : recordedParameters(l)) l.parameters.set(p->name, lv.at(parameterKey(*p)).asNumber());
+        for (const ParameterSpec* p : recordedParameters(l))
+            l.parameters.set(p->name, lv.at(parameterKey(*p)).asNumber());
         l.slack_kind = SlackKind::Length;
         l.slack_value = lv.at("slack_mm").asNumber();
         r.slack_mm.push_back(l.slack_value);
@@ -274,7 +272,8 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
     checkSize(contacts.size(), r.model.contacts.size(), "contacts");
     for (size_t i = 0; i < contacts.size(); ++i) {
         ContactPair& c = r.model.contacts[i];
-        if (contacts[i].at("name").asString() != c.name) throw JsonError("contact '" + contacts[i].at("name").asString() + "' is not '" + c.name + "'");
+        if (contacts[i].at("name").asString() != c.name)
+            throw JsonError("contact '" + contacts[i].at("name").asString() + "' is not '" + c.name + "'");
         readSphere(contacts[i].at("first"), c.first);
         readSphere(contacts[i].at("second"), c.second);
     }
@@ -299,7 +298,8 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
     if (approaches.size() > names.size()) throw JsonError("more approaches than the study has");
     for (size_t k = 0; k < approaches.size(); ++k) {
         const JsonValue& a = approaches[k];
-        if (a.at("name").asString() != names[k]) throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
+        if (a.at("name").asString() != names[k])
+            throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
         r.approach_slack_mm.push_back(a.at("slack_mm").asNumbers());
         r.approaches.push_back(Curve{a.at("dtheta_deg").asNumbers()});
         if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());

@@ -159,9 +159,9 @@ private:
         return add(std::move(v));
     }
 
-    std::vector<JsonValue> stack_;    // the containers being filled, innermost last
-    std::vector<std::size_t> open_;   // their positions in stack_
-    std::vector<std::string> keys_;   // the key of each open object's pending member
+    std::vector<JsonValue> stack_;   // the containers being filled, innermost last
+    std::vector<std::size_t> open_;  // their positions in stack_
+    std::vector<std::string> keys_;  // the key of each open object's pending member
     std::string error_;
 };
 

@@ -22,8 +22,8 @@ public:
     // Each accessor throws JsonError naming the expected type if the value is of another.
     bool asBool() const;
     double asNumber() const;
-    int asInt() const;                    // a number that is an integer fitting an int
-    long long asInt64() const;            // an integer within ±2^53 (exact in a double)
+    int asInt() const;          // a number that is an integer fitting an int
+    long long asInt64() const;  // an integer within ±2^53 (exact in a double)
     const std::string& asString() const;
     const std::vector<JsonValue>& asArray() const;
     std::vector<double> asNumbers() const;  // an array of numbers

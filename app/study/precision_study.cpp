@@ -74,11 +74,11 @@ PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget
             out.runs[r] = precisionOf(st, target.half_width_deg, count);
             done[r] = out.runs[r].converged || count >= target.max_models;
             if (progress)
-                std::fprintf(stderr, "precision: round %d, run %s: %d candidates, widest half-width %.4f deg, %s vs %s %s%s\n",
-                             round, study.runs[r].id.c_str(), count, out.runs[r].worst_half_width_deg,
-                             out.runs[r].best.c_str(), out.runs[r].second.c_str(),
-                             out.runs[r].separated ? "separated" : "not separated",
-                             out.runs[r].converged ? " -> done" : (done[r] ? " -> stopped at --max-models" : ""));
+                std::fprintf(
+                    stderr, "precision: round %d, run %s: %d candidates, widest half-width %.4f deg, %s vs %s %s%s\n",
+                    round, study.runs[r].id.c_str(), count, out.runs[r].worst_half_width_deg, out.runs[r].best.c_str(),
+                    out.runs[r].second.c_str(), out.runs[r].separated ? "separated" : "not separated",
+                    out.runs[r].converged ? " -> done" : (done[r] ? " -> stopped at --max-models" : ""));
         }
     }
     for (std::size_t r = 0; r < n_runs; ++r) {
@@ -100,14 +100,22 @@ void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& r
     writeFileAtomically(dir + "/" + study_files::kCandidates, lines.str());
     // What the rule did, beside the summary (which has every run's final count).
     JsonWriter w;
-    w.beginObject().field("precision_deg", target.half_width_deg).field("batch", kPrecisionBatch)
+    w.beginObject()
+        .field("precision_deg", target.half_width_deg)
+        .field("batch", kPrecisionBatch)
         .field("max_models", target.max_models);
     w.key("runs").beginArray();
     for (std::size_t r = 0; r < result.runs.size(); ++r) {
         const RunPrecision& x = result.runs[r];
-        w.beginObject().field("id", study.runs[r].id).field("candidates", x.candidates)
-            .field("widest_half_width_deg", x.worst_half_width_deg).field("best", x.best).field("second", x.second)
-            .field("separated", x.separated).field("converged", x.converged).endObject();
+        w.beginObject()
+            .field("id", study.runs[r].id)
+            .field("candidates", x.candidates)
+            .field("widest_half_width_deg", x.worst_half_width_deg)
+            .field("best", x.best)
+            .field("second", x.second)
+            .field("separated", x.separated)
+            .field("converged", x.converged)
+            .endObject();
     }
     w.endArray().endObject();
     writeFileAtomically(dir + "/precision.json", w.str() + "\n");

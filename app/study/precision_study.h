@@ -13,8 +13,8 @@
 
 namespace ankle {
 
-constexpr int kPrecisionBatch = 100;          // candidates a run grows by between checks
-constexpr int kPrecisionDefaultMax = 20000;   // per run, when --max-models is not given
+constexpr int kPrecisionBatch = 100;         // candidates a run grows by between checks
+constexpr int kPrecisionDefaultMax = 20000;  // per run, when --max-models is not given
 
 struct PrecisionTarget {
     double half_width_deg = 0.05;

@@ -75,7 +75,8 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
             c.b = names[b];
             c.n = static_cast<int>(n);
             if (n == 0) {
-                c.mean_diff_deg = c.ci95_lo_deg = c.ci95_hi_deg = c.wilcoxon_p = c.a_better_share = c.b_better_share = kNaN;
+                c.mean_diff_deg = c.ci95_lo_deg = c.ci95_hi_deg = c.wilcoxon_p = c.a_better_share = c.b_better_share =
+                    kNaN;
             } else {
                 std::vector<double> d(n);
                 double sum = 0;

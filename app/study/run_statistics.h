@@ -16,7 +16,7 @@ namespace ankle {
 constexpr int kBootstrapResamples = 10000;
 
 struct RunStatistics {
-    std::vector<ApproachError> approaches;   // avg, max, ci95, best_share, in the order given
+    std::vector<ApproachError> approaches;    // avg, max, ci95, best_share, in the order given
     std::vector<PairComparison> comparisons;  // (0,1), (0,2), …, (1,2), …
 };
 

@@ -115,7 +115,7 @@ double evaluateSensitivity(const StudyDescription& study, const SensitivityPlan&
             return evaluator.evaluateInputs(plan.run, inputs);
         },
         callbacks);
-    meter.finish();
+    meter.finish(static_cast<int>(n), accepted);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return n / std::max(wall_s, 1e-9);
 }
@@ -179,8 +179,9 @@ std::string sensitivityJson(const StudyDescription& study, const SensitivityPlan
     w.field("seed", static_cast<long long>(run.seed));
     w.field("samples", plan.samples).field("groups_count", static_cast<int>(plan.groups.size()));
     w.field("evaluations", plan.samples * static_cast<int>(plan.groups.size() + 2));
-    w.field("method", "Saltelli sampling, Jansen estimators (Saltelli et al. 2010); 95 % bootstrap percentile "
-                      "intervals over the base samples");
+    w.field("method",
+            "Saltelli sampling, Jansen estimators (Saltelli et al. 2010); 95 % bootstrap percentile "
+            "intervals over the base samples");
     w.field("bootstrap_resamples", kSensitivityBootstrap);
     w.key("groups").beginArray();
     for (const std::string& g : plan.groups) w.value(g);
@@ -194,11 +195,17 @@ std::string sensitivityJson(const StudyDescription& study, const SensitivityPlan
             const bool ok = r.used >= 2;
             w.beginObject().field("group", plan.groups[g]);
             w.field("S1", ok ? r.indices.first[g] : kNaN);
-            w.key("S1_ci95").beginArray().value(ok ? r.indices.first_ci[g].lo : kNaN)
-                .value(ok ? r.indices.first_ci[g].hi : kNaN).endArray();
+            w.key("S1_ci95")
+                .beginArray()
+                .value(ok ? r.indices.first_ci[g].lo : kNaN)
+                .value(ok ? r.indices.first_ci[g].hi : kNaN)
+                .endArray();
             w.field("ST", ok ? r.indices.total[g] : kNaN);
-            w.key("ST_ci95").beginArray().value(ok ? r.indices.total_ci[g].lo : kNaN)
-                .value(ok ? r.indices.total_ci[g].hi : kNaN).endArray();
+            w.key("ST_ci95")
+                .beginArray()
+                .value(ok ? r.indices.total_ci[g].lo : kNaN)
+                .value(ok ? r.indices.total_ci[g].hi : kNaN)
+                .endArray();
             w.endObject();
         }
         w.endArray().endObject();

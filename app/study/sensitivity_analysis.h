@@ -23,11 +23,11 @@ constexpr int kSensitivityBootstrap = 1000;
 
 struct SensitivityPlan {
     int run = 0;
-    int samples = 0;                  // N, a power of two
-    std::vector<std::string> groups;  // in first-draw order
-    std::vector<int> group_of;        // per input column (model draws, then approach draws); −1: not perturbed
-    int model_inputs = 0;             // the first columns are the Model stream's
-    std::uint64_t seed = 0;           // of the base samples, from the run's seed
+    int samples = 0;                   // N, a power of two
+    std::vector<std::string> groups;   // in first-draw order
+    std::vector<int> group_of;         // per input column (model draws, then approach draws); −1: not perturbed
+    int model_inputs = 0;              // the first columns are the Model stream's
+    std::uint64_t seed = 0;            // of the base samples, from the run's seed
     std::vector<std::string> outputs;  // each approach's error, then the reference Δθ at the extreme loads
 };
 

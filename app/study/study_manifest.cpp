@@ -119,7 +119,8 @@ StudyManifest readManifest(const std::string& path) {
         m.models = v.at("models").asInt();
         m.shard = parseShard(v.at("shard").asString());
         m.threads = v.at("threads").asInt();
-        for (const JsonValue& seed : v.at("seeds").asArray()) m.seeds.push_back(static_cast<std::uint64_t>(seed.asInt64()));
+        for (const JsonValue& seed : v.at("seeds").asArray())
+            m.seeds.push_back(static_cast<std::uint64_t>(seed.asInt64()));
         m.planned = v.at("planned").asInt();
         m.finished = v.at("finished").asBool();
         m.study_xml = v.at("study_xml").asString();

@@ -15,16 +15,16 @@
 namespace ankle {
 
 struct StudyManifest {
-    std::string study_file;       // the study's name in messages (its path, or the embedded name)
+    std::string study_file;  // the study's name in messages (its path, or the embedded name)
     std::string study_xml;
     std::string base_model_name;  // the base model's path as resolved, or its embedded name
     std::string base_model_xml;
-    int models = 0;               // the --models override; 0 when the description's counts hold
+    int models = 0;  // the --models override; 0 when the description's counts hold
     Shard shard;
     int threads = 0;
-    int planned = 0;              // candidates in this directory's share
+    int planned = 0;                   // candidates in this directory's share
     std::vector<std::uint64_t> seeds;  // per run, for people reading the file
-    bool finished = false;        // every planned record is in candidates.jsonl
+    bool finished = false;             // every planned record is in candidates.jsonl
 };
 
 // `study` as read, with --models (`models` > 0) applied; throws std::invalid_argument if

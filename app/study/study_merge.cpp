@@ -37,14 +37,14 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
     for (size_t i = 0; i < dirs.size(); ++i) {
         const StudyManifest& m = manifests[i];
         if (!sameStudy(m, first))
-            throw std::runtime_error("merge: " + dirs[i] + " holds another study than " + dirs[0] + " (" + m.study_file +
-                                     ", --models " + std::to_string(m.models) + ")");
+            throw std::runtime_error("merge: " + dirs[i] + " holds another study than " + dirs[0] + " (" +
+                                     m.study_file + ", --models " + std::to_string(m.models) + ")");
         if (m.shard.count != n)
             throw std::runtime_error("merge: " + dirs[i] + " is shard " + m.shard.str() + " but " + dirs[0] +
                                      " is shard " + first.shard.str());
         if (!by_shard.emplace(m.shard.index, i).second)
-            throw std::runtime_error("merge: " + dirs[by_shard[m.shard.index]] + " and " + dirs[i] + " are both shard " +
-                                     m.shard.str());
+            throw std::runtime_error("merge: " + dirs[by_shard[m.shard.index]] + " and " + dirs[i] +
+                                     " are both shard " + m.shard.str());
         if (!m.finished)
             throw std::runtime_error("merge: shard " + m.shard.str() + " in " + dirs[i] +
                                      " has not finished (continue it with --resume)");
@@ -52,7 +52,8 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
     if (static_cast<int>(dirs.size()) != n) {
         std::string missing;
         for (int k = 0; k < n; ++k)
-            if (!by_shard.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+            if (!by_shard.count(k))
+                missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
         throw std::runtime_error("merge: shards missing: " + missing);
     }
 

@@ -5,8 +5,14 @@
 namespace ankle {
 
 ProgressMeter::ProgressMeter(int total, int already_done, bool enabled, std::FILE* out)
-    : total_(total), already_done_(already_done), done_(already_done), enabled_(enabled),
-      terminal_(::isatty(::fileno(out)) != 0), out_(out), start_(Clock::now()), last_print_(start_) {}
+    : total_(total),
+      already_done_(already_done),
+      done_(already_done),
+      enabled_(enabled),
+      terminal_(::isatty(::fileno(out)) != 0),
+      out_(out),
+      start_(Clock::now()),
+      last_print_(start_) {}
 
 void ProgressMeter::update(int done, int accepted) {
     done_ = done;
@@ -35,10 +41,8 @@ void ProgressMeter::print(bool final) {
         std::fflush(out_);
         return;
     }
-    if (final)
-        std::snprintf(left, sizeof left, "done in %.1f s", elapsed_s);
-    else if (rate > 0)
-        std::snprintf(left, sizeof left, "%.0f s left", (total_ - done_) / rate);
+    if (final) std::snprintf(left, sizeof left, "done in %.1f s", elapsed_s);
+    else if (rate > 0) std::snprintf(left, sizeof left, "%.0f s left", (total_ - done_) / rate);
     // On a terminal the line is redrawn in place (\r, then erase to the end of the line).
     std::fprintf(out_, "%s%d/%d candidates, %d accepted (%.1f %%), %.1f/s, %s%s%s", terminal_ ? "\r" : "", done_,
                  total_, accepted_, pct, rate, left, terminal_ ? "\033[K" : "", final || !terminal_ ? "\n" : "");

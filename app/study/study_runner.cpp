@@ -9,13 +9,13 @@
 #include "app/common/directory_lock.h"
 #include "app/common/interrupt_guard.h"
 #include "app/common/output_files.h"
+#include "app/report/study_report.h"
 #include "app/study/base_response.h"
 #include "app/study/candidate_file.h"
 #include "app/study/candidate_record_json.h"
 #include "app/study/parallel_evaluation.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_progress.h"
-#include "app/report/study_report.h"
 #include "app/study/study_summary.h"
 
 namespace ankle {
@@ -26,8 +26,8 @@ std::string join(const std::string& dir, const char* file) { return dir + "/" + 
 // The records an earlier run left, checked against this run's study and share.
 struct Resumed {
     std::map<int, StoredRecord> by_ordinal;
-    int prefix = 0;               // plan[0, prefix) are the file's first records, in order
-    long long prefix_bytes = 0;   // their bytes in the file, kept as they are
+    int prefix = 0;              // plan[0, prefix) are the file's first records, in order
+    long long prefix_bytes = 0;  // their bytes in the file, kept as they are
     bool truncated_tail = false;
 };
 
@@ -50,8 +50,7 @@ Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options
         const int ordinal = ordinalOf(study, s.record.run, s.record.index);
         if (!options.shard.owns(ordinal))
             throw std::runtime_error(path + ": holds candidate " + std::to_string(s.record.index) + " of run '" +
-                                     study.runs[s.record.run].id + "', which is not in shard " +
-                                     options.shard.str());
+                                     study.runs[s.record.run].id + "', which is not in shard " + options.shard.str());
         bytes += static_cast<long long>(s.line.size()) + 1;
         if (in_order && out.prefix < static_cast<int>(plan.size()) && plan[out.prefix].ordinal == ordinal &&
             !out.by_ordinal.count(ordinal)) {

@@ -19,16 +19,16 @@ struct StudyRunOptions {
     int models = 0;  // every run's candidate count when > 0 (--models)
     Shard shard;
     int threads = 1;
-    bool resume = false;    // reuse the records of an earlier run of the same study in out_dir
-    bool progress = true;   // on stderr
-    bool report = true;     // write report.md (tests of the records alone switch it off)
+    bool resume = false;   // reuse the records of an earlier run of the same study in out_dir
+    bool progress = true;  // on stderr
+    bool report = true;    // write report.md (tests of the records alone switch it off)
 };
 
 struct StudyRunResult {
-    int planned = 0;   // candidates of this run's share
-    int reused = 0;    // records taken over from an earlier run (--resume)
+    int planned = 0;  // candidates of this run's share
+    int reused = 0;   // records taken over from an earlier run (--resume)
     int computed = 0;
-    int accepted = 0;  // over the share, reused ones included
+    int accepted = 0;         // over the share, reused ones included
     bool summarized = false;  // summary.json (and the report) written: an unsharded run
     double wall_s = 0;
     EvaluatorTimings timings;

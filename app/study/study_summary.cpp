@@ -67,7 +67,8 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
                 error_max[k] = std::isnan(error_max[k]) ? e : std::max(error_max[k], e);
                 // Records from before the zones were bounded have no range: the error alone.
                 const bool ranged = k < c->error_range_deg.size();
-                const double lo = ranged ? c->error_range_deg[k].at(0) : e, hi = ranged ? c->error_range_deg[k].at(1) : e;
+                const double lo = ranged ? c->error_range_deg[k].at(0) : e,
+                             hi = ranged ? c->error_range_deg[k].at(1) : e;
                 lo_sum[k] += lo;
                 hi_sum[k] += hi;
                 lo_max[k] = maxOf(lo_max[k], lo);
@@ -79,8 +80,9 @@ StudySummary summarize(const StudyDescription& study, const std::vector<Candidat
             s.prestrain.push_back({study.base.ligaments[i].name, mean(prestrain_sum[i], s.accepted), prestrain_max[i],
                                    s.accepted > 0 ? static_cast<double>(slack[i]) / s.accepted : kNaN});
         for (size_t k = 0; k < approaches.size(); ++k)
-            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k], mean(lo_sum[k], s.accepted),
-                                   mean(hi_sum[k], s.accepted), lo_max[k], hi_max[k], zones[k]});
+            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k],
+                                   mean(lo_sum[k], s.accepted), mean(hi_sum[k], s.accepted), lo_max[k], hi_max[k],
+                                   zones[k]});
         s.rejections.assign(rejections.begin(), rejections.end());
         out.candidates += s.candidates;
         out.accepted += s.accepted;
@@ -98,22 +100,29 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
     w.field("study_file", study.source_file);
     w.field("base_model", study.base_model_file);
     w.field("random_approaches", randomApproachCount(study.approaches));
-    w.key("perturb").beginObject()
+    w.key("perturb")
+        .beginObject()
         .field("geometry", study.perturb_geometry)
         .field("materials", study.perturb_materials)
         .field("radii", study.perturb_radii)
         .endObject();
     // How the intervals and tests of runs[].error_deg and runs[].comparisons were made.
-    w.key("statistics").beginObject()
+    w.key("statistics")
+        .beginObject()
         .field("bootstrap_resamples", kBootstrapResamples)
         .field("bootstrap_seed", "derived from each run's seed")
         .field("interval", "95 % bootstrap percentile")
-        .field("test", "two-sided Wilcoxon signed-rank, zero differences dropped, exact for n <= 50, else normal "
-                       "approximation with tie correction")
+        .field("test",
+               "two-sided Wilcoxon signed-rank, zero differences dropped, exact for n <= 50, else normal "
+               "approximation with tie correction")
         .field("adjustment", "Holm over each run's pairs")
         .endObject();
-    w.key("units").beginObject()
-        .field("geo_mod", "mm").field("mat_mod", "%").field("prestrain", "%").field("error", "deg")
+    w.key("units")
+        .beginObject()
+        .field("geo_mod", "mm")
+        .field("mat_mod", "%")
+        .field("prestrain", "%")
+        .field("error", "deg")
         .endObject();
     w.key("runs").beginArray();
     for (size_t r = 0; r < summary.runs.size(); ++r) {
@@ -125,21 +134,42 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
         w.field("success_ratio", s.candidates > 0 ? static_cast<double>(s.accepted) / s.candidates : kNaN);
         w.key("prestrain").beginObject();
         for (const LigamentPrestrain& p : s.prestrain)
-            w.key(p.ligament).beginObject()
-                .field("mean_pct", p.mean_pct).field("max_pct", p.max_pct).field("slack_share", p.slack_share)
+            w.key(p.ligament)
+                .beginObject()
+                .field("mean_pct", p.mean_pct)
+                .field("max_pct", p.max_pct)
+                .field("slack_share", p.slack_share)
                 .endObject();
         w.endObject();
         w.key("error_deg").beginObject();
         for (const ApproachError& e : s.error_deg)
-            w.key(e.approach).beginObject().field("avg", e.avg_deg).field("max", e.max_deg)
-                .key("ci95").beginArray().value(e.ci95_lo_deg).value(e.ci95_hi_deg).endArray()
-                .field("best_share", e.best_share).endObject();
+            w.key(e.approach)
+                .beginObject()
+                .field("avg", e.avg_deg)
+                .field("max", e.max_deg)
+                .key("ci95")
+                .beginArray()
+                .value(e.ci95_lo_deg)
+                .value(e.ci95_hi_deg)
+                .endArray()
+                .field("best_share", e.best_share)
+                .endObject();
         w.endObject();
         w.key("comparisons").beginArray();
         for (const PairComparison& c : s.comparisons)
-            w.beginObject().field("a", c.a).field("b", c.b).field("n", c.n).field("mean_diff_deg", c.mean_diff_deg)
-                .key("ci95_deg").beginArray().value(c.ci95_lo_deg).value(c.ci95_hi_deg).endArray()
-                .field("wilcoxon_p", c.wilcoxon_p).field("holm_p", c.holm_p).field("a_better_share", c.a_better_share)
+            w.beginObject()
+                .field("a", c.a)
+                .field("b", c.b)
+                .field("n", c.n)
+                .field("mean_diff_deg", c.mean_diff_deg)
+                .key("ci95_deg")
+                .beginArray()
+                .value(c.ci95_lo_deg)
+                .value(c.ci95_hi_deg)
+                .endArray()
+                .field("wilcoxon_p", c.wilcoxon_p)
+                .field("holm_p", c.holm_p)
+                .field("a_better_share", c.a_better_share)
                 .endObject();
         w.endArray();
         // The neutral zones: how many variants have one, and how far the errors move as

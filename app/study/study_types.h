@@ -17,8 +17,8 @@ std::vector<std::string> approachNames(const StudyDescription& study);
 
 // How one variant's sweep (its rest location and every load step) went in the solver.
 struct SolverStats {
-    int solves = 0;       // equilibria computed, halved load steps included
-    int iterations = 0;   // over every path tried
+    int solves = 0;                            // equilibria computed, halved load steps included
+    int iterations = 0;                        // over every path tried
     int newton = 0, assembler = 0, ipopt = 0;  // points (rest included) solved by each path
     int max_subdivisions = 0;
     double max_residual = 0;  // over the solved points [N + N·mm]
@@ -45,29 +45,29 @@ struct CandidateRecord {
     std::string failed_variant;  // "reference", an approach name, or "geometry"
     std::string reject_detail;   // where it failed: the load step, or validateModel's message
 
-    ModelDescription model;            // the perturbed model with the reference slack lengths
-    std::vector<double> slack_mm;      // reference slack lengths, per ligament
+    ModelDescription model;        // the perturbed model with the reference slack lengths
+    std::vector<double> slack_mm;  // reference slack lengths, per ligament
     double rest_theta_deg = 0, rest_x_mm = 0, rest_y_mm = 0;
-    std::vector<double> prestrain;     // (l − l_slack)/l_slack at the reference rest, per ligament
+    std::vector<double> prestrain;  // (l − l_slack)/l_slack at the reference rest, per ligament
     Curve reference;
-    std::vector<Curve> approaches;     // in approachNames() order
-    std::vector<double> error_deg;     // mean |Δθ_approach − Δθ_reference| over the load steps
-    int solves = 0;                    // equilibria computed for this candidate
+    std::vector<Curve> approaches;  // in approachNames() order
+    std::vector<double> error_deg;  // mean |Δθ_approach − Δθ_reference| over the load steps
+    int solves = 0;                 // equilibria computed for this candidate
 
     // Added for the records: everything below is written to candidates.jsonl and read back.
-    std::vector<double> rest_length_mm;                 // l0 per ligament at the reference rest
+    std::vector<double> rest_length_mm;  // l0 per ligament at the reference rest
     // The rest location's out-of-plane part, for a free joint (zero for a planar one).
     double rest_inversion_deg = 0, rest_internal_rotation_deg = 0, rest_z_mm = 0;
-    std::vector<std::vector<double>> approach_slack_mm; // per approach evaluated, per ligament
+    std::vector<std::vector<double>> approach_slack_mm;  // per approach evaluated, per ligament
     SolverStats reference_stats;
-    std::vector<SolverStats> approach_stats;            // per approach evaluated (the failed one included)
+    std::vector<SolverStats> approach_stats;  // per approach evaluated (the failed one included)
     // The neutral zones and the approaches' rest locations (zoneCoordinates() of the rest
     // pose; empty where the rest did not solve), and the error's range as each variant's
     // rest slides across its zone's flexion range (per solved approach: min, max) [deg].
     ZoneBounds reference_zone;
-    std::vector<ZoneBounds> approach_zone;              // per approach evaluated
-    std::vector<std::vector<double>> approach_rest;     // per approach evaluated
-    std::vector<std::vector<double>> error_range_deg;   // per solved approach: {min, max}
+    std::vector<ZoneBounds> approach_zone;             // per approach evaluated
+    std::vector<std::vector<double>> approach_rest;    // per approach evaluated
+    std::vector<std::vector<double>> error_range_deg;  // per solved approach: {min, max}
     // The approaches are evaluated in order and a rejected candidate stops at its failed
     // variant, so `approaches`, `approach_slack_mm` and `approach_stats` may be shorter than
     // approachNames() (and `error_deg` holds only the solved approaches' errors).
@@ -76,7 +76,7 @@ struct CandidateRecord {
 // What summary.json and the report's tables hold, per run (computed from the records).
 struct LigamentPrestrain {
     std::string ligament;
-    double mean_pct = 0;     // over accepted candidates; a slack ligament counts as 0 %
+    double mean_pct = 0;  // over accepted candidates; a slack ligament counts as 0 %
     double max_pct = 0;
     double slack_share = 0;  // fraction of accepted candidates in which it is slack
 };
@@ -99,13 +99,13 @@ struct ApproachError {
 // One pair of approaches compared on the same accepted candidates (app/study/run_statistics.h).
 struct PairComparison {
     std::string a, b;
-    int n = 0;                   // accepted candidates
-    double mean_diff_deg = 0;    // mean of err_a − err_b
+    int n = 0;                 // accepted candidates
+    double mean_diff_deg = 0;  // mean of err_a − err_b
     double ci95_lo_deg = 0, ci95_hi_deg = 0;
-    double wilcoxon_p = 0;       // two-sided signed-rank test of err_a − err_b
-    double holm_p = 0;           // Holm-adjusted over the run's pairs
-    double a_better_share = 0;   // share with err_a < err_b
-    double b_better_share = 0;   // share with err_b < err_a (for the report; not in summary.json)
+    double wilcoxon_p = 0;      // two-sided signed-rank test of err_a − err_b
+    double holm_p = 0;          // Holm-adjusted over the run's pairs
+    double a_better_share = 0;  // share with err_a < err_b
+    double b_better_share = 0;  // share with err_b < err_a (for the report; not in summary.json)
 };
 
 struct RunSummary {
@@ -115,8 +115,8 @@ struct RunSummary {
     int accepted = 0;
     std::vector<LigamentPrestrain> prestrain;
     std::vector<ApproachError> error_deg;
-    std::vector<PairComparison> comparisons;  // every pair (a before b in error_deg's order)
-    int reference_zones = 0;  // accepted candidates whose reference rest has a neutral zone
+    std::vector<PairComparison> comparisons;              // every pair (a before b in error_deg's order)
+    int reference_zones = 0;                              // accepted candidates whose reference rest has a neutral zone
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
 };
 

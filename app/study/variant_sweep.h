@@ -13,11 +13,11 @@ struct VariantOutcome {
     bool solved = false;  // the rest and every load step
     Curve curve;          // Δθ from this variant's rest; empty unless solved
     Pose rest;
-    ZoneBounds zone;      // the neutral zone about the rest, if the rest solved
-    double zone_s = 0;    // time spent bounding it
+    ZoneBounds zone;    // the neutral zone about the rest, if the rest solved
+    double zone_s = 0;  // time spent bounding it
     SolverStats stats;
-    std::string reason;   // why it failed: reasonName() of the first point that did not solve
-    std::string detail;   // where: "rest location" or "M = -4.8 N*m"
+    std::string reason;  // why it failed: reasonName() of the first point that did not solve
+    std::string detail;  // where: "rest location" or "M = -4.8 N*m"
 };
 
 // Solves the variant whose slack lengths `system` holds now, with the model's load and solver settings.

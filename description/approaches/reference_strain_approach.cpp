@@ -13,8 +13,9 @@ const KindSpec& ReferenceStrainApproach::spec() const {
 }
 
 const ParameterSpec* ReferenceStrainApproach::ligamentValue() const {
-    static const ParameterSpec strain{"strain", "-", kNoDefault, -1, kNoBound, true, false, false,
-                                      "one ligament's own strain, in place of the approach's"};
+    static const ParameterSpec strain{"strain", "-",      kNoDefault,
+                                      -1,       kNoBound, true,
+                                      false,    false,    "one ligament's own strain, in place of the approach's"};
     return &strain;
 }
 

@@ -10,7 +10,7 @@
 namespace ankle {
 
 struct BlankevoortLaw {
-    double stiffness_N = 0;    // k
+    double stiffness_N = 0;        // k
     double transition_strain = 0;  // ε_t
 
     static const KindSpec& spec();

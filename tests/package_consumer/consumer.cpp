@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     const ankle::SweepResult sweep = ankle::solveSweep(system, model.load, model.solver);
     const double rest_deg = ankle::jointAngles(sweep.rest.pose).flexion_deg;
     for (const ankle::SweepPoint& p : sweep.points)
-        if (p.moment_Nm == 5) std::printf("dtheta at +5 N*m: %.4f deg\n", ankle::jointAngles(p.equilibrium.pose).flexion_deg - rest_deg);
+        if (p.moment_Nm == 5)
+            std::printf("dtheta at +5 N*m: %.4f deg\n", ankle::jointAngles(p.equilibrium.pose).flexion_deg - rest_deg);
     return sweep.complete() ? 0 : 3;
 }
