@@ -30,7 +30,12 @@ py::dict responseArrays(const ResponseTable& table) {
         if (cell.is_text) rest[py::str(table.columns[c])] = cell.text;
         else rest[py::str(table.columns[c])] = cell.number;
     }
+    // As response.json's neutral_zone: [lo, hi] per coordinate, None when unbounded.
+    py::dict zone;
+    for (const ZoneRange& r : table.neutral_zone)
+        zone[py::str(r.name)] = table.neutral_zone_bounded ? py::object(py::make_tuple(r.lo, r.hi)) : py::none();
     py::dict out;
+    out["neutral_zone"] = zone;
     out["columns"] = table.columns;
     out["numbers"] = numbers;
     out["texts"] = texts;

@@ -25,7 +25,7 @@ class Response:
         numbers = data["numbers"]
         numbers.flags.writeable = False
         columns = list(data["columns"])
-        return columns, data["rest"], numbers, data["texts"], {c: i for i, c in enumerate(columns)}
+        return columns, data["rest"], numbers, data["texts"], {c: i for i, c in enumerate(columns)}, data["neutral_zone"]
 
     @property
     def columns(self):
@@ -37,8 +37,15 @@ class Response:
         """The rest location's row (M = 0 from the reference pose), as a dict."""
         return self._table[1]
 
+    @property
+    def neutral_zone(self):
+        """The neutral zone as response.json has it: (lo, hi) per coordinate (`theta_deg`,
+        `x_mm`, `y_mm`, and a free joint's other three), both ends equal when the rest is
+        unique; None per coordinate when nothing holds the segment at zero load."""
+        return dict(self._table[5])
+
     def __getitem__(self, column):
-        _, _, numbers, texts, index = self._table
+        _, _, numbers, texts, index, _ = self._table
         text = texts.get(column)
         if text is not None:
             return text

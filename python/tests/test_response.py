@@ -36,6 +36,19 @@ def test_planar_reference_response(planar_response):
     assert np.all(r.residual < 1e-8)
 
 
+def test_neutral_zone_of_a_model_with_slack_ligaments(planar_xml):
+    # Every ligament 5 % long: at zero load nothing is taut and the talus rests in a zone.
+    model = ap.load_model(planar_xml)
+    for name in model.ligaments:
+        model.ligaments[name].slack_factor = 1.05
+    zone = model.solve().neutral_zone
+    lo, hi = zone["theta_deg"]
+    assert hi > lo
+    # and the reference ankle's rest is unique: both ends equal
+    lo, hi = ap.load_model(planar_xml).solve().neutral_zone["theta_deg"]
+    assert lo == hi
+
+
 def test_response_shape(planar_response):
     r = planar_response
     for c in ("moment_Nm", "theta_deg", "x_mm", "y_mm", "dtheta_deg", "residual", "iterations",
@@ -97,6 +110,12 @@ def test_same_numbers_as_ankle_solve(source_dir, ankle_executable, tmp_path, mod
             assert first.rest[c] == v, c
         else:
             assert same(first.rest[c], math.nan if v is None else v), c
+    # the neutral zone as response.json has it
+    assert set(first.neutral_zone) == set(doc["neutral_zone"])
+    for c, v in doc["neutral_zone"].items():
+        assert (first.neutral_zone[c] is None) == (v is None), c
+        if v is not None:
+            assert same(first.neutral_zone[c][0], v[0]) and same(first.neutral_zone[c][1], v[1]), c
     # a second solve of the same model (its system reused) gives the same bits again
     second = model.solve()
     for c in header:
