@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/study/allocator_tuning.h"
+#include "app/study/sensitivity_analysis.h"
 #include "app/study/study_runner.h"
 #include "python/bindings.h"
 #include "xml/study_reader.h"
@@ -48,6 +49,25 @@ void bindStudy(py::module_& m) {
         py::arg("path"), py::arg("out"), py::arg("models"), py::arg("threads"), py::arg("progress"), py::arg("resume"),
         "Runs the study at path (the embedded Table 1 study for an empty path) into out; models, threads: 0 for "
         "the description's count and every core");
+    m.def(
+        "sensitivity",
+        [](const std::string& path, const std::string& run, int samples, int threads, bool progress) {
+            const StudyDescription study = path.empty() ? readDefaultStudy() : readStudyFile(path);
+            const SensitivityPlan plan = planSensitivity(study, run, samples);
+            std::vector<SampleOutputs> outputs;
+            {
+                py::gil_scoped_release release;
+                keepHeapBetweenSolves();
+                const int workers =
+                    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+                evaluateSensitivity(study, plan, Shard{}, workers, progress,
+                                    [&](SampleOutputs&& s) { outputs.push_back(std::move(s)); });
+            }
+            return sensitivityJson(study, plan, sobolIndicesOf(plan, outputs));
+        },
+        py::arg("path"), py::arg("run"), py::arg("samples"), py::arg("threads"), py::arg("progress"),
+        "sensitivity.json of `ankle sensitivity` for run id `run` of the study at path (the embedded Table 1 study "
+        "for an empty path), as text");
 }
 
 }  // namespace ankle::python

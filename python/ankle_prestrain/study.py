@@ -65,3 +65,15 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
         print(message, file=sys.stderr)
         raise SystemExit(128 + stopped_by)  # the command's exit status
     return Study(out, run)
+
+
+def sensitivity(path=None, run="1", samples=1024, threads=None, progress=False):
+    """Sobol first-order and total indices of run `run` of the study at `path` (the
+    embedded Table 1 study if None), as `ankle sensitivity --run RUN --samples N` computes
+    them: each approach's error and the reference Δθ at the extreme loads, over the groups
+    of the run's random inputs. Returns sensitivity.json as a dict. `samples` must be a power
+    of two (ValueError otherwise, as for an unknown run id); every core if threads is None.
+    """
+    text = _core.sensitivity("" if path is None else os.fspath(path), str(run), int(samples),
+                             0 if threads is None else int(threads), bool(progress))
+    return json.loads(text)

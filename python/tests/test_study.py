@@ -104,3 +104,19 @@ def test_ctrl_c_stops_cleanly_and_resumes(tmp_path):
                              text=True, timeout=600, env=child_environment())
     assert resumed.returncode == 0 and resumed.stdout.strip() == "finished", resumed.stderr
     assert json.loads((out / "summary.json").read_text())["candidates"] == 4 * models
+
+
+def test_sensitivity_is_the_commands(source_dir, ankle_executable, tmp_path):
+    study = source_dir / "xml" / "study_table1.xml"
+    run = subprocess.run([str(ankle_executable), "sensitivity", str(study), "--run", "1", "--samples", "4",
+                          "--threads", "2", "--out", str(tmp_path), "--quiet"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    with open(tmp_path / "sensitivity.json") as f:
+        expected = json.load(f)
+    got = ap.sensitivity(study, run="1", samples=4, threads=1)
+    assert got == expected  # the same numbers for any thread count
+    assert got["samples"] == 4 and got["evaluations"] == 4 * (got["groups_count"] + 2)
+    with pytest.raises(ValueError):
+        ap.sensitivity(study, run="1", samples=3)
+    with pytest.raises(ValueError):
+        ap.sensitivity(study, run="no such run", samples=4)
