@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/study/allocator_tuning.h"
+#include "app/study/precision_study.h"
 #include "app/study/sensitivity_analysis.h"
 #include "app/study/study_runner.h"
 #include "python/bindings.h"
@@ -49,6 +50,41 @@ void bindStudy(py::module_& m) {
         py::arg("path"), py::arg("out"), py::arg("models"), py::arg("threads"), py::arg("progress"), py::arg("resume"),
         "Runs the study at path (the embedded Table 1 study for an empty path) into out; models, threads: 0 for "
         "the description's count and every core");
+    m.def(
+        "run_study_to_precision",
+        [](const std::string& path, const std::string& out, double precision_deg, int max_models, int threads,
+           bool progress) {
+            // The command's checks (app/study_command.cpp), as ValueError.
+            if (!(precision_deg > 0)) throw std::invalid_argument("precision must be > 0 deg");
+            if (max_models < kPrecisionBatch)
+                throw std::invalid_argument("max_models must be at least a batch (" + std::to_string(kPrecisionBatch) +
+                                            " candidates)");
+            StudyDescription study = path.empty() ? readDefaultStudy() : readStudyFile(path);
+            const PrecisionTarget target{precision_deg, max_models};
+            py::list runs;
+            {
+                py::gil_scoped_release release;
+                keepHeapBetweenSolves();
+                const int workers =
+                    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+                const PrecisionResult p = sampleToPrecision(study, target, workers, progress);
+                writePrecisionStudy(study, p, target, out);
+                py::gil_scoped_acquire acquire;
+                for (const RunPrecision& r : p.runs) {
+                    py::dict d;
+                    d["candidates"] = r.candidates;
+                    d["converged"] = r.converged;
+                    d["worst_half_width_deg"] = r.worst_half_width_deg;
+                    d["best"] = r.best;
+                    d["second"] = r.second;
+                    d["separated"] = r.separated;
+                    runs.append(d);
+                }
+            }
+            return runs;
+        },
+        py::arg("path"), py::arg("out"), py::arg("precision_deg"), py::arg("max_models"), py::arg("threads"),
+        py::arg("progress"), "`ankle study --precision D --max-models N`: per run, the candidates it took");
     m.def(
         "sensitivity",
         [](const std::string& path, const std::string& run, int samples, int threads, bool progress) {

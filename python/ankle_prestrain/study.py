@@ -41,7 +41,8 @@ class Study:
         return f"Study({self.directory!r}, {self.run['accepted']} of {self.run['planned']} accepted)"
 
 
-def run_study(path=None, out=None, models=None, threads=None, progress=True, resume=False):
+def run_study(path=None, out=None, models=None, threads=None, progress=True, resume=False, precision=None,
+              max_models=None):
     """Runs the study at `path` (the embedded Table 1 study if None) into `out` (a new
     temporary directory if None), as `ankle study` does: `models` candidates per run (the
     description's count if None), on `threads` threads (every core if None), with the
@@ -50,10 +51,20 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
     The GIL is released while it runs. Ctrl-C (SIGINT) stops it after the candidates in
     progress, their records kept, and raises KeyboardInterrupt; SIGTERM raises SystemExit.
     Bad input raises InputError.
+
+    With `precision` (deg), as `ankle study --precision`: each run grows in batches until
+    every approach's mean-error interval has that half-width and the best approach is
+    separated from the second, or until `max_models` per run (20000 if None); the Study's
+    `run["precision"]` then says per run the candidates it took. Such a study is not resumed.
     """
     if out is None:
         out = tempfile.mkdtemp(prefix="ankle_study_")
     out = os.fspath(out)
+    if precision is not None:
+        runs = _core.run_study_to_precision("" if path is None else os.fspath(path), out, float(precision),
+                                            20000 if max_models is None else int(max_models),
+                                            0 if threads is None else int(threads), bool(progress))
+        return Study(out, {"precision": runs})
     run = _core.run_study("" if path is None else os.fspath(path), out, 0 if models is None else int(models),
                           0 if threads is None else int(threads), bool(progress), bool(resume))
     stopped_by = run.pop("interrupted_by")

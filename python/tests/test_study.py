@@ -120,3 +120,22 @@ def test_sensitivity_is_the_commands(source_dir, ankle_executable, tmp_path):
         ap.sensitivity(study, run="1", samples=3)
     with pytest.raises(ValueError):
         ap.sensitivity(study, run="no such run", samples=4)
+
+
+def test_run_study_to_precision(source_dir, tmp_path):
+    study = tmp_path / "one_run.xml"
+    study.write_text(f"""<?xml version="1.0"?>
+<ankle_study name="one run" version="1">
+  <base_model file="{source_dir / 'xml' / 'planar_ankle.xml'}"/>
+  <runs><run id="a" geo_mod="0.5" mat_mod="0.5" m="5" candidates="7" seed="3"/></runs>
+</ankle_study>
+""")
+    s = ap.run_study(study, out=tmp_path / "out", precision=100.0, max_models=100, threads=2, progress=False)
+    (run,) = s.run["precision"]
+    assert run["candidates"] == 100  # one batch, whatever the description's count
+    assert len(s.candidates()) == 100
+    assert s.summary["runs"][0]["candidates"] == 100
+    with pytest.raises(ValueError):
+        ap.run_study(study, out=tmp_path / "bad", precision=0)
+    with pytest.raises(ValueError):
+        ap.run_study(study, out=tmp_path / "bad", precision=0.05, max_models=50)
