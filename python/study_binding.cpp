@@ -17,6 +17,14 @@
 namespace py = pybind11;
 
 namespace ankle::python {
+namespace {
+
+// threads ≤ 0: every core, as the commands' default.
+int workerCount(int threads) {
+    return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+}  // namespace
 
 void bindStudy(py::module_& m) {
     m.def(
@@ -26,8 +34,7 @@ void bindStudy(py::module_& m) {
             StudyRunOptions options;
             options.out_dir = out;
             options.models = models;
-            options.threads =
-                threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            options.threads = workerCount(threads);
             options.progress = progress;
             options.resume = resume;
             StudyRunResult r;
@@ -65,8 +72,7 @@ void bindStudy(py::module_& m) {
             {
                 py::gil_scoped_release release;
                 keepHeapBetweenSolves();
-                const int workers =
-                    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+                const int workers = workerCount(threads);
                 const PrecisionResult p = sampleToPrecision(study, target, workers, progress);
                 writePrecisionStudy(study, p, target, out);
                 py::gil_scoped_acquire acquire;
@@ -94,8 +100,7 @@ void bindStudy(py::module_& m) {
             {
                 py::gil_scoped_release release;
                 keepHeapBetweenSolves();
-                const int workers =
-                    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+                const int workers = workerCount(threads);
                 evaluateSensitivity(study, plan, Shard{}, workers, progress,
                                     [&](SampleOutputs&& s) { outputs.push_back(std::move(s)); });
             }
