@@ -63,6 +63,11 @@ endif()
 option(ANKLE_WERROR "Treat compiler warnings as errors" ${ankle_werror_default})
 if(ANKLE_WERROR)
   add_compile_options(-Werror)
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ (std::regex,
+  # std::function) once the sanitizers instrument the code; it stays a warning there.
+  if(ANKLE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 add_subdirectory(description)
