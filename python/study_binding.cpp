@@ -80,7 +80,7 @@ void bindStudy(py::module_& m) {
                     py::dict d;
                     d["candidates"] = r.candidates;
                     d["converged"] = r.converged;
-                    d["worst_half_width_deg"] = r.worst_half_width_deg;
+                    d["widest_half_width_deg"] = r.worst_half_width_deg;  // precision.json's key
                     d["best"] = r.best;
                     d["second"] = r.second;
                     d["separated"] = r.separated;
