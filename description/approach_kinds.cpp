@@ -1,7 +1,6 @@
 #include "description/approach_kinds.h"
 
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "description/approaches/random_approach.h"
@@ -11,12 +10,6 @@
 
 namespace ankle {
 namespace {
-
-std::string number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 
 std::string listed(const std::vector<std::string>& names) {
     std::string out;
@@ -109,7 +102,8 @@ void validateApproaches(const StudyDescription& study) {
         for (const ParameterSpec& p : spec.parameters) {
             const double* v = a.parameters.find(p.name);
             if (!v) fail(a.line, who + "missing " + p.name);
-            if (!p.inRange(*v)) fail(a.line, who + p.name + " must be " + p.rangeText() + " (got " + number(*v) + ")");
+            if (!p.inRange(*v))
+                fail(a.line, who + p.name + " must be " + p.rangeText() + " (got " + formatValue(*v) + ")");
         }
         for (const ParameterValue& v : a.parameters.all())
             if (!spec.find(v.name)) fail(a.line, who + v.name + " is not a parameter of a " + spec.tag + " approach");
@@ -130,7 +124,7 @@ void validateApproaches(const StudyDescription& study) {
                 fail(v.line, who + "ligament '" + v.ligament + "' is given twice");
             if (!per->inRange(v.value))
                 fail(v.line, who + per->name + " of '" + v.ligament + "' must be " + per->rangeText() + " (got " +
-                                 number(v.value) + ")");
+                                 formatValue(v.value) + ")");
         }
         for (const std::string& variant : kind->variantNames(a)) {
             if (kReservedNames.count(variant))
@@ -145,8 +139,8 @@ void validateApproaches(const StudyDescription& study) {
 std::string approachSummary(const ApproachDescription& a) {
     std::vector<std::string> parts;
     if (!a.generator.empty()) parts.push_back(a.kind + " = " + a.generator);
-    for (const ParameterValue& v : a.parameters.all()) parts.push_back(v.name + " = " + number(v.value));
-    for (const LigamentValue& v : a.ligament_values) parts.push_back(v.ligament + " " + number(v.value));
+    for (const ParameterValue& v : a.parameters.all()) parts.push_back(v.name + " = " + formatValue(v.value));
+    for (const LigamentValue& v : a.ligament_values) parts.push_back(v.ligament + " " + formatValue(v.value));
     return listed(parts);
 }
 
@@ -162,9 +156,7 @@ std::string approachKindsMarkdown() {
             for (const std::string& g : generators) list += (list.empty() ? "`" : ", `") + g + "`";
             md += "| `" + spec.tag + "` | | *required* | " + list + " | the generator |\n";
         }
-        for (const ParameterSpec& p : spec.parameters)
-            md += "| `" + p.name + "` | " + p.unit + " | " + (p.required() ? "*required*" : number(p.default_value)) +
-                  " | " + p.rangeText() + " | " + p.doc + " |\n";
+        for (const ParameterSpec& p : spec.parameters) md += markdownRow(p, "*required*", false);
         if (const ParameterSpec* per = k->ligamentValue())
             md += "| `<" + per->name + " ligament=\"...\" value=\"...\"/>` | " + per->unit + " | (the `" + spec.tag +
                   "` value) | " + per->rangeText() + " | " + per->doc + " |\n";

@@ -56,9 +56,14 @@ struct KindSpec {
     }
 };
 
+// A parameter value as the messages and the format's documentation print it ("0.02", "1e+06").
+std::string formatValue(double v);
+
 // The markdown table of a kind's parameters, as xml/README.md shows it (a test checks that
 // the README holds exactly this text).
 // `no_default` is what the default column shows for a parameter without a default.
 std::string markdownTable(const KindSpec& kind, const std::string& no_default = "*required*");
+// One row of such a table; `perturbed` adds the "perturbed by mat_mod" column.
+std::string markdownRow(const ParameterSpec& p, const std::string& no_default, bool perturbed);
 
 }  // namespace ankle
