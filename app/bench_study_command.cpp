@@ -1,6 +1,7 @@
 // `ankle bench-study`: how fast the study runs, and where its time goes. Runs the
 // candidates as `ankle study` does, then writes the records, summary, report and figures
 // into a scratch directory (or --out), to time the whole job end to end.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -12,25 +13,115 @@
 
 #include "app/common/output_files.h"
 #include "app/common/phase_clock.h"
+#include "app/report/figure_writer.h"
+#include "app/report/report_rows.h"
+#include "app/report/statistics_figures.h"
+#include "app/report/study_figures.h"
 #include "app/study/allocator_tuning.h"
+#include "app/study/base_response.h"
 #include "app/study/candidate_file.h"
 #include "app/study/candidate_record_json.h"
 #include "app/study/parallel_evaluation.h"
+#include "app/study/run_statistics.h"
+#include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"
+#include "app/study/study_summary.h"
 #include "xml/study_reader.h"
 
 namespace ankle {
 namespace {
+
+// The report stage piece by piece, each measured alone after the whole (so serially, where
+// the report draws its figures concurrently): the summary, the paired statistics inside it,
+// and every figure. What the statistics add to the report is their share of this.
+void printReportBreakdown(const StudyDescription& study, const std::vector<CandidateRecord>& records,
+                          const std::string& dir) {
+    const PhaseClock summary_clock;
+    StudySummary summary = summarize(study, records);
+    const PhaseTime summary_time = summary_clock.elapsed();
+    summary.base_response = baseModelResponse(study);
+    summary.moments_Nm = loadMoments_Nm(study);
+    std::vector<const CandidateRecord*> by_run;
+    for (const CandidateRecord& r : records) by_run.push_back(&r);
+    std::sort(by_run.begin(), by_run.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
+        return a->run != b->run ? a->run < b->run : a->index < b->index;
+    });
+    StudySummary again = summary;
+    const PhaseClock statistics_clock;
+    addPairedStatistics(study, by_run, again);
+    const PhaseTime statistics_time = statistics_clock.elapsed();
+    std::printf("  summary             %8.3f s wall, %.3f s cpu; of which paired statistics %.3f s wall, %.3f s cpu\n",
+                summary_time.wall_s, summary_time.cpu_s, statistics_time.wall_s, statistics_time.cpu_s);
+
+    const std::vector<report::RunRow> rows = report::runRows(study, summary);
+    const std::vector<const CandidateRecord*> sorted = report::sortedRecords(records, rows);
+    const std::string fig_dir = dir + "/figures";
+    makeDirectories(fig_dir);
+    const GnuplotTerminal term = probeGnuplot(fig_dir);
+    if (!term.available) {
+        std::printf("  figures: not drawn (%s)\n", term.why_not.c_str());
+        return;
+    }
+    auto drawAll = [&](const char* what, std::vector<report::FigurePlan> plans) {
+        report::FigureWriter writer(fig_dir, term);
+        PhaseTime sum;
+        for (const report::FigurePlan& plan : plans) {
+            const PhaseClock clock;
+            writer.draw(plan);
+            const PhaseTime t = clock.elapsed();
+            sum.wall_s += t.wall_s;
+            sum.cpu_s += t.cpu_s;
+            std::printf("    %-24s %6.3f s wall, %.3f s cpu\n", plan.stem.c_str(), t.wall_s, t.cpu_s);
+        }
+        std::printf("  %s figures, one at a time: %.3f s wall, %.3f s cpu\n", what, sum.wall_s, sum.cpu_s);
+    };
+    drawAll("study", report::studyFigurePlans(study, summary, rows, sorted));
+    drawAll("statistics", report::statisticsFigurePlans(rows, sorted));
+}
 
 struct BenchArgs {
     std::string study;
     int models = 0;
     int threads = 0;
     bool default_malloc = false;
-    std::string out;  // empty: a scratch directory, removed afterwards
+    bool breakdown = false;
+    std::string out;      // empty: a scratch directory, removed afterwards
+    std::string records;  // a complete study's directory: time its report stage alone
 };
 
+// The report stage of a study already computed: its records read back, then the summary,
+// report and figures written into a scratch directory (never into the study's own).
+int benchReportStage(const BenchArgs& a) {
+    const PhaseClock read_clock;
+    const StudyDescription study = studyFromManifest(readManifest(a.records + "/" + study_files::kManifest));
+    CandidateFileContents contents = readCandidateFile(a.records + "/" + study_files::kCandidates, study);
+    std::vector<CandidateRecord> records;
+    records.reserve(contents.records.size());
+    for (StoredRecord& r : contents.records) records.push_back(std::move(r.record));
+    contents = {};
+    const PhaseTime read_time = read_clock.elapsed();
+    std::string pattern = (std::filesystem::temp_directory_path() / "ankle-bench-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a scratch directory in /tmp");
+    const std::string dir = a.out.empty() ? pattern : a.out;
+    makeDirectories(dir);
+    const PhaseClock outputs_clock;
+    writeStudyOutputs(study, records, dir, true);
+    const PhaseTime outputs_time = outputs_clock.elapsed();
+    std::printf("study: %s (%s), %zu records from %s\n", study.name.c_str(), study.source_file.c_str(), records.size(),
+                a.records.c_str());
+    std::printf("records read         %8.2f s wall, %.2f s cpu\n", read_time.wall_s, read_time.cpu_s);
+    std::printf("summary+report+figs  %8.2f s wall, %.2f s cpu (gnuplot included)\n", outputs_time.wall_s,
+                outputs_time.cpu_s);
+    if (a.breakdown) {
+        std::printf("report stage, each piece measured alone:\n");
+        printReportBreakdown(study, records, dir);
+    }
+    std::filesystem::remove_all(pattern);
+    return 0;
+}
+
 int runBench(const BenchArgs& a) {
+    if (!a.records.empty()) return benchReportStage(a);
     StudyDescription study = a.study.empty() ? readDefaultStudy() : readStudyFile(a.study);
     if (a.models > 0) overrideCandidateCount(study, a.models);
     const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -81,7 +172,6 @@ int runBench(const BenchArgs& a) {
     const PhaseTime outputs_time = outputs_clock.elapsed();
     const PhaseTime end_to_end = sinceProcessStart();
     const double record_bytes = static_cast<double>(std::filesystem::file_size(dir + "/" + study_files::kCandidates));
-    if (a.out.empty()) std::filesystem::remove_all(dir);
 
     const int n = static_cast<int>(plan.size());
     std::printf("study: %s (%s)\n", study.name.c_str(), study.source_file.c_str());
@@ -112,6 +202,11 @@ int runBench(const BenchArgs& a) {
                 outputs_time.cpu_s, a.out.empty() ? "" : " -> ", a.out.c_str());
     std::printf("end to end           %8.2f s wall, %.2f s cpu   (command start to report written)\n",
                 end_to_end.wall_s, end_to_end.cpu_s);
+    if (a.breakdown) {
+        std::printf("report stage, each piece measured alone:\n");
+        printReportBreakdown(study, records, dir);
+    }
+    if (a.out.empty()) std::filesystem::remove_all(dir);
     return 0;
 }
 
@@ -125,6 +220,14 @@ void addBenchStudyCommand(CLI::App& app, CommandResult& result) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
     cmd->add_option("--out", a->out, "Keep the files written (default: a scratch directory, removed)");
+    cmd->add_option("--records", a->records,
+                    "Time only the summary, report and figures of the complete study in this directory (its "
+                    "records read back; the outputs go to a scratch directory or --out)")
+        ->check(CLI::ExistingDirectory)
+        ->excludes("STUDY")
+        ->excludes("--models");
+    cmd->add_flag("--breakdown", a->breakdown,
+                  "Then time the summary, the paired statistics and each figure alone (serially)");
     cmd->add_flag("--default-malloc", a->default_malloc, "Leave glibc's malloc settings alone (for comparison)");
     cmd->callback([a, &result] { result.exit_code = runBench(*a); });
 }

@@ -44,3 +44,30 @@ TEST(Bootstrap, PairedResamplesAndReproducibleBytes) {
         EXPECT_LE(d, 0.5 + 1e-12);
     }
 }
+
+TEST(Bootstrap, UpToMaxRowsNothingChanges) {
+    std::vector<double> a(300), b(300);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::sin(0.37 * i) + 1, b[i] = std::cos(0.11 * i);
+    EXPECT_EQ(bootstrapMeans({a, b}, 200, 5), bootstrapMeans({a, b}, 200, 5, 300));
+    EXPECT_EQ(bootstrapMeans({a, b}, 200, 5), bootstrapMeans({a, b}, 200, 5, 1000));
+    EXPECT_NE(bootstrapMeans({a, b}, 200, 5), bootstrapMeans({a, b}, 200, 5, 299));
+}
+
+TEST(Bootstrap, RescaledResamplesKeepTheIntervalOfTheMean) {
+    // 20,000 skewed values resampled 500 rows at a time: the rescaled interval is the n-row
+    // one (normal theory at this n), not the 500-row one, which is sqrt(40) times wider.
+    std::mt19937_64 rng(11);
+    std::exponential_distribution<double> expo(0.5);
+    std::vector<double> x(20000);
+    for (double& v : x) v = expo(rng);
+    double mean = 0, var = 0;
+    for (double v : x) mean += v / x.size();
+    for (double v : x) var += (v - mean) * (v - mean) / (x.size() - 1);
+    const double half = 1.96 * std::sqrt(var / x.size());
+    const Interval ci = percentileInterval(bootstrapMeans({x}, 10000, 3, 500)[0]);
+    EXPECT_NEAR(ci.lo, mean - half, 0.06 * half);
+    EXPECT_NEAR(ci.hi, mean + half, 0.06 * half);
+    // Row sets of 5 columns share the draws, as without rescaling.
+    const auto m = bootstrapMeans({x, x, x, x, x}, 100, 3, 500);
+    for (std::size_t c = 1; c < 5; ++c) EXPECT_EQ(m[c], m[0]);
+}

@@ -21,15 +21,16 @@ double quantile(std::vector<double>& values, double q) {
 CurveBands curveBands(const std::vector<const std::vector<double>*>& curves, std::size_t steps) {
     CurveBands out;
     out.at.resize(steps);
-    std::vector<double> column;
-    column.reserve(curves.size());
-    for (std::size_t i = 0; i < steps; ++i) {
-        column.clear();
-        for (const std::vector<double>* c : curves)
-            if (i < c->size() && std::isfinite((*c)[i])) column.push_back((*c)[i]);
+    // Each curve read once, in one pass (the curves are scattered over thousands of records:
+    // reading them step by step would touch every record once per step).
+    std::vector<std::vector<double>> columns(steps);
+    for (std::vector<double>& c : columns) c.reserve(curves.size());
+    for (const std::vector<double>* c : curves)
+        for (std::size_t i = 0; i < steps && i < c->size(); ++i)
+            if (std::isfinite((*c)[i])) columns[i].push_back((*c)[i]);
+    for (std::size_t i = 0; i < steps; ++i)
         for (std::size_t l = 0; l < CurveBands::kLevels.size(); ++l)
-            out.at[i][l] = quantile(column, CurveBands::kLevels[l]);
-    }
+            out.at[i][l] = quantile(columns[i], CurveBands::kLevels[l]);
     return out;
 }
 

@@ -33,30 +33,17 @@ std::string FigureWriter::data(const std::string& content) {
     return path;
 }
 
-FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
+std::string FigureWriter::scratchPath(const FigurePlan& plan) const {
+    return dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + term_.extension;
+}
+
+FigureOutcome FigureWriter::finish(const FigurePlan& plan, const std::string& scratch_path, bool drawn_ok) {
     FigureOutcome outcome{"figures/" + plan.stem + term_.extension, plan.title, plan.caption, false, {}, {}};
     const std::string final_path = dir_ + "/" + plan.stem + term_.extension;
-    // gnuplot writes a scratch image; only a complete one is copied into place.
-    const std::string scratch_path =
-        dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + term_.extension;
-    data_error_.clear();
-    stem_ = plan.stem;
-    std::string script;
-    try {
-        script = gnuplotTerminalLines(term_, plan.width, plan.height, scratch_path) + commonStyle() +
-                 plan.script(*this) + "unset output\n";
-    } catch (const std::exception& e) {
-        data_error_ = e.what();
-    }
-    if (data_error_.empty()) {
-        const GnuplotRun run =
-            runGnuplot(script, dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + ".log");
+    if (drawn_ok) {
         std::ifstream in(scratch_path, std::ios::binary);
         const std::string image((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        if (!run.ok) {
-            outcome.why_not = run.error;
-            outcome.details = lastLines(run.output, 12);
-        } else if (image.empty()) {
+        if (image.empty()) {
             outcome.why_not = "gnuplot wrote no image";
         } else {
             try {
@@ -66,14 +53,87 @@ FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
                 outcome.why_not = e.what();
             }
         }
-    } else {
-        outcome.why_not = data_error_;
     }
-    for (const std::string& p : pending_) ::unlink(p.c_str());
-    pending_.clear();
     ::unlink(scratch_path.c_str());
     if (!outcome.drawn) ::unlink(final_path.c_str());  // no stale figure from an earlier report
     return outcome;
+}
+
+FigureOutcome FigureWriter::draw(const FigurePlan& plan) {
+    // gnuplot writes a scratch image; only a complete one is copied into place.
+    const std::string scratch_path = scratchPath(plan);
+    data_error_.clear();
+    stem_ = plan.stem;
+    std::string script;
+    try {
+        script = gnuplotTerminalLines(term_, plan.width, plan.height, scratch_path) + commonStyle() +
+                 plan.script(*this) + "unset output\n";
+    } catch (const std::exception& e) {
+        data_error_ = e.what();
+    }
+    GnuplotRun run;
+    if (data_error_.empty())
+        run = runGnuplot(script, dir_ + "/.gnuplot." + plan.stem + "." + std::to_string(::getpid()) + ".log");
+    for (const std::string& p : pending_) ::unlink(p.c_str());
+    pending_.clear();
+    FigureOutcome outcome = finish(plan, scratch_path, data_error_.empty() && run.ok);
+    if (!data_error_.empty()) {
+        outcome.why_not = data_error_;
+    } else if (!run.ok) {
+        outcome.why_not = run.error;
+        outcome.details = lastLines(run.output, 12);
+    }
+    return outcome;
+}
+
+std::vector<FigureOutcome> FigureWriter::drawBatch(const std::vector<const FigurePlan*>& plans) {
+    std::vector<FigureOutcome> out(plans.size());
+    std::vector<bool> done(plans.size(), false);
+    // Each figure's part starts with `reset session` (gnuplotTerminalLines), so no setting
+    // and no error state leaks into the next. gnuplot reading a pipe goes on after an error,
+    // so a part leaves a marker file only when it ran without one (GPVAL_ERRNO), and a figure
+    // counts as drawn only with its marker.
+    std::string script;
+    std::vector<std::size_t> batched;
+    std::vector<std::string> scratch(plans.size()), marker(plans.size());
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        const FigurePlan& plan = *plans[i];
+        data_error_.clear();
+        stem_ = plan.stem;
+        scratch[i] = scratchPath(plan);
+        marker[i] = scratch[i] + ".done";
+        ::unlink(marker[i].c_str());
+        try {
+            const std::string part = gnuplotTerminalLines(term_, plan.width, plan.height, scratch[i]) + commonStyle() +
+                                     plan.script(*this) + "unset output\nif (GPVAL_ERRNO == 0) { set print " +
+                                     gnuplotQuote(marker[i]) + "; print 'drawn'; unset print }\n";
+            if (data_error_.empty()) {
+                script += part;
+                batched.push_back(i);
+            }
+        } catch (const std::exception&) {
+            // Drawn again alone below, which reports the error as its own.
+        }
+    }
+    if (!batched.empty()) {
+        const std::string stem = plans[batched.front()]->stem;
+        runGnuplot(script, dir_ + "/.gnuplot.batch." + stem + "." + std::to_string(::getpid()) + ".log",
+                   120.0 * static_cast<double>(batched.size()));
+    }
+    for (const std::string& p : pending_) ::unlink(p.c_str());
+    pending_.clear();
+    for (std::size_t i : batched) {
+        if (::access(marker[i].c_str(), F_OK) != 0) continue;
+        ::unlink(marker[i].c_str());
+        out[i] = finish(*plans[i], scratch[i], true);
+        done[i] = out[i].drawn;
+    }
+    for (std::size_t i = 0; i < plans.size(); ++i)
+        if (!done[i]) {
+            ::unlink(marker[i].c_str());
+            out[i] = draw(*plans[i]);
+        }
+    return out;
 }
 
 }  // namespace ankle::report

@@ -41,7 +41,17 @@ public:
     // writeFileAtomically, like every other output, and a failed figure leaves none.
     FigureOutcome draw(const FigurePlan& plan);
 
+    // Draws the plans with one gnuplot process, each into its own image: most of a small
+    // figure's cost is gnuplot starting (loading its libraries), not drawing. Outcomes are
+    // those of draw(): a figure the batch did not finish (gnuplot stopped at an error) is
+    // drawn again alone, so that its outcome and gnuplot's message are its own.
+    std::vector<FigureOutcome> drawBatch(const std::vector<const FigurePlan*>& plans);
+
 private:
+    // The image gnuplot wrote at `scratch_path` put into place (or why not), and the scratch removed.
+    FigureOutcome finish(const FigurePlan& plan, const std::string& scratch_path, bool drawn_ok);
+    std::string scratchPath(const FigurePlan& plan) const;
+
     std::string dir_;
     GnuplotTerminal term_;
     std::vector<std::string> pending_;

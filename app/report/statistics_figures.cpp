@@ -128,6 +128,9 @@ FigurePlan winRateFigure(const std::vector<RunRow>& rows) {
               << "set xtics rotate by 30 right " << xtics(names, 0) << "\nset ytics " << xtics(names, 0) << "\n";
             const std::string f = gnuplotQuote(w.data(d.str()));
             s << "plot " << f << " using 1:2:3 with image, " << f << " using 1:2:4 with labels font ',11'\n";
+            // One colour scale is enough (every cell is labelled), and cairo's colour box
+            // costs gnuplot more than the panel.
+            s << "unset colorbox\n";
         }
         s << "unset multiplot\n";
         return s.str();

@@ -3,7 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -90,23 +90,29 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
     if (term.available) {
-        // gnuplot renders each figure on one core: two or more at once on a multi-core machine.
+        // gnuplot renders on one core, and most of a small figure's cost is gnuplot starting:
+        // one batch of figures per core, each batch one gnuplot process.
+        const std::size_t workers =
+            std::min<std::size_t>(plans.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+        std::vector<std::vector<std::size_t>> batches(workers);
+        for (std::size_t i = 0; i < plans.size(); ++i) batches[i % workers].push_back(i);
         figures.resize(plans.size());
-        std::atomic<std::size_t> next{0};
-        auto drawSome = [&] {
+        auto drawBatch = [&](const std::vector<std::size_t>& batch) {
             FigureWriter writer(fig_dir, term);
-            for (std::size_t i; (i = next++) < plans.size();) {
-                figures[i] = writer.draw(plans[i]);
+            std::vector<const FigurePlan*> mine;
+            for (std::size_t i : batch) mine.push_back(&plans[i]);
+            const std::vector<FigureOutcome> drawn = writer.drawBatch(mine);
+            for (std::size_t j = 0; j < batch.size(); ++j) {
+                figures[batch[j]] = drawn[j];
                 // A figure of the other format left by an earlier report would now be stale.
-                const std::string other = fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
+                const std::string other =
+                    fig_dir + "/" + plans[batch[j]].stem + (term.extension == ".png" ? ".svg" : ".png");
                 ::unlink(other.c_str());
             }
         };
-        const std::size_t workers =
-            std::min<std::size_t>(plans.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
         std::vector<std::thread> threads;
-        for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(drawSome);
-        drawSome();
+        for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(drawBatch, std::cref(batches[t]));
+        if (workers > 0) drawBatch(batches[0]);
         for (std::thread& t : threads) t.join();
     } else {
         for (const FigurePlan& plan : plans)

@@ -23,25 +23,78 @@ Interval percentileInterval(std::vector<double> values, double level) {
     return {quantile(tail), quantile(1.0 - tail)};
 }
 
+namespace {
+
+// One resample's column sums, K columns at once in registers: each column is summed in row
+// order (so the bits are those of the plain loop), and the K sums are independent chains the
+// processor runs side by side. The row draws are the same SplitMix64 sequence either way.
+// `draws` rows out of n.
+template <std::size_t K>
+void resampleSums(const double* rows, std::size_t n, std::size_t draws, SplitMix64& rng, double* sums) {
+    double acc[K] = {};
+    for (std::size_t i = 0; i < draws; ++i) {
+        const double* row = rows + boundedIndex(rng(), n) * K;
+        for (std::size_t c = 0; c < K; ++c) acc[c] += row[c];
+    }
+    for (std::size_t c = 0; c < K; ++c) sums[c] = acc[c];
+}
+
+void resampleSumsAnyK(const double* rows, std::size_t n, std::size_t draws, std::size_t k, SplitMix64& rng,
+                      double* sums) {
+    std::fill(sums, sums + k, 0.0);
+    for (std::size_t i = 0; i < draws; ++i) {
+        const double* row = rows + boundedIndex(rng(), n) * k;
+        for (std::size_t c = 0; c < k; ++c) sums[c] += row[c];
+    }
+}
+
+using SumsFn = void (*)(const double*, std::size_t, std::size_t, SplitMix64&, double*);
+
+SumsFn sumsFor(std::size_t k) {
+    switch (k) {
+        case 1: return resampleSums<1>;
+        case 2: return resampleSums<2>;
+        case 3: return resampleSums<3>;
+        case 4: return resampleSums<4>;
+        case 5: return resampleSums<5>;
+        case 6: return resampleSums<6>;
+        case 7: return resampleSums<7>;
+        case 8: return resampleSums<8>;
+        default: return nullptr;
+    }
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<double>>& columns, int resamples,
-                                                std::uint64_t seed) {
+                                                std::uint64_t seed, std::size_t max_rows) {
     const std::size_t k = columns.size();
     std::vector<std::vector<double>> out(k, std::vector<double>(static_cast<std::size_t>(std::max(resamples, 0))));
     if (k == 0 || columns[0].empty()) return out;
     const std::size_t n = columns[0].size();
+    const bool rescaled = max_rows > 0 && n > max_rows;
+    const std::size_t draws = rescaled ? max_rows : n;
     // Row-major copy, so one drawn row touches one cache line for every column.
     std::vector<double> rows(n * k);
     for (std::size_t c = 0; c < k; ++c)
         for (std::size_t i = 0; i < n; ++i) rows[i * k + c] = columns[c].at(i);
+    std::vector<double> mean(k, 0.0);
+    if (rescaled)
+        for (std::size_t c = 0; c < k; ++c) {
+            for (double x : columns[c]) mean[c] += x;
+            mean[c] /= static_cast<double>(n);
+        }
+    const double scale = rescaled ? std::sqrt(static_cast<double>(draws) / static_cast<double>(n)) : 1.0;
     SplitMix64 rng(seed);
+    const SumsFn fixed = sumsFor(k);
     std::vector<double> sum(k);
     for (int b = 0; b < resamples; ++b) {
-        std::fill(sum.begin(), sum.end(), 0.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            const double* row = &rows[boundedIndex(rng(), n) * k];
-            for (std::size_t c = 0; c < k; ++c) sum[c] += row[c];
+        if (fixed) fixed(rows.data(), n, draws, rng, sum.data());
+        else resampleSumsAnyK(rows.data(), n, draws, k, rng, sum.data());
+        for (std::size_t c = 0; c < k; ++c) {
+            const double m = sum[c] / static_cast<double>(draws);
+            out[c][b] = rescaled ? mean[c] + scale * (m - mean[c]) : m;
         }
-        for (std::size_t c = 0; c < k; ++c) out[c][b] = sum[c] / static_cast<double>(n);
     }
     return out;
 }

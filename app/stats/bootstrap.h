@@ -24,8 +24,13 @@ Interval percentileInterval(std::vector<double> values, double level = 0.95);
 // is column k of row i (every column the same length n ≥ 1); a resample draws n rows with
 // replacement and the same rows serve every column, so differences of two columns' means
 // are the resampled means of the paired differences. Returns sums[k][b] / n, column-major.
+//
+// With `max_rows` > 0 and n > max_rows, a resample draws m = max_rows rows instead and its
+// mean is rescaled about the sample mean, x̄ + sqrt(m/n)·(x̄*_m − x̄) (the rescaled m-out-of-n
+// bootstrap, Bickel & Sakov 2008): the same variance σ²/n as the n-row bootstrap, at a cost
+// that does not grow with n. Up to max_rows rows, nothing changes (the same bytes).
 std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<double>>& columns, int resamples,
-                                                std::uint64_t seed);
+                                                std::uint64_t seed, std::size_t max_rows = 0);
 
 // SplitMix64's sequence from a seed: a 64-bit state advanced by the golden-ratio increment.
 class SplitMix64 {

@@ -30,13 +30,19 @@ std::vector<std::vector<double>> acceptedErrors(const std::vector<const Candidat
     return out;
 }
 
+std::string bootstrapRowsDescription() {
+    const std::string m = std::to_string(kBootstrapMaxRows);
+    return "each resample draws the run's n accepted candidates with replacement; above n = " + m + ", " + m +
+           " of them, the mean rescaled about the sample mean by sqrt(" + m + "/n) (rescaled m-out-of-n bootstrap)";
+}
+
 RunStatistics pairedStatistics(const std::vector<std::string>& names, const std::vector<std::vector<double>>& errors,
-                               std::uint64_t seed, int resamples) {
+                               std::uint64_t seed, int resamples, std::size_t max_rows) {
     RunStatistics out;
     const std::size_t k = names.size();
     const std::size_t n = k > 0 ? errors.at(0).size() : 0;
     std::vector<std::vector<double>> boot;
-    if (n > 0) boot = stats::bootstrapMeans(errors, resamples, seed);
+    if (n > 0) boot = stats::bootstrapMeans(errors, resamples, seed, max_rows);
     // Closest of all per candidate, ties split evenly (so the shares add up to 1).
     std::vector<double> best(k, 0.0);
     for (std::size_t i = 0; i < n; ++i) {

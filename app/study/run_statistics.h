@@ -14,6 +14,13 @@
 namespace ankle {
 
 constexpr int kBootstrapResamples = 10000;
+// Above this many accepted candidates a run's bootstrap resamples draw this many rows and are
+// rescaled (stats::bootstrapMeans): the intervals keep their width and the cost stops growing
+// with the study (issue 12). The default study's 500 a run are below it.
+constexpr std::size_t kBootstrapMaxRows = 1000;
+
+// How the resamples are drawn, as summary.json's "statistics" says it.
+std::string bootstrapRowsDescription();
 
 struct RunStatistics {
     std::vector<ApproachError> approaches;    // avg, max, ci95, best_share, in the order given
@@ -23,7 +30,8 @@ struct RunStatistics {
 // `errors[k][i]`: approach k's error on accepted candidate i (every approach the same
 // candidates, in a fixed order). The bootstrap resamples are seeded by `seed` alone.
 RunStatistics pairedStatistics(const std::vector<std::string>& names, const std::vector<std::vector<double>>& errors,
-                               std::uint64_t seed, int resamples = kBootstrapResamples);
+                               std::uint64_t seed, int resamples = kBootstrapResamples,
+                               std::size_t max_rows = kBootstrapMaxRows);
 
 // The bootstrap seed of a run: derived from the run's own (recorded) seed.
 std::uint64_t bootstrapSeed(std::uint64_t run_seed);

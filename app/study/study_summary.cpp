@@ -111,6 +111,7 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
         .beginObject()
         .field("bootstrap_resamples", kBootstrapResamples)
         .field("bootstrap_seed", "derived from each run's seed")
+        .field("bootstrap_rows", bootstrapRowsDescription())
         .field("interval", "95 % bootstrap percentile")
         .field("test",
                "two-sided Wilcoxon signed-rank, zero differences dropped, exact for n <= 50, else normal "
