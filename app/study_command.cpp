@@ -29,6 +29,27 @@ struct StudyArgs {
     int max_models = kPrecisionDefaultMax;
 };
 
+// A study with one approach has nothing to compare: its outputs are written complete (the
+// summary without comparisons), and then it is refused as bad input (issue 10), at the
+// approach's line. Empty when the study has two or more.
+std::string singleApproachMessage(const StudyDescription& study, const std::string& out) {
+    const std::vector<std::string> names = approachNames(study);
+    if (names.size() >= 2) return {};
+    const int line = study.approaches.empty() ? 0 : study.approaches.front().line;
+    const std::string where = study.source_file + (line > 0 ? ":" + std::to_string(line) : "");
+    return where + ": the study has a single approach" + (names.empty() ? "" : " ('" + names.front() + "')") +
+           ": nothing to compare, so summary.json has no comparisons; the rest was written to " + out;
+}
+
+// The exit code of a study whose outputs were written: 2 (with its one message) for a study
+// with a single approach, else 0.
+int finished(const StudyDescription& study, const std::string& out) {
+    const std::string single = singleApproachMessage(study, out);
+    if (single.empty()) return 0;
+    std::fprintf(stderr, "%s\n", single.c_str());
+    return 2;
+}
+
 int defaultThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 int runStudyCommand(const StudyArgs& a) {
@@ -54,10 +75,6 @@ int runStudyCommand(const StudyArgs& a) {
                                                     : readDefaultStudy();
 
     keepHeapBetweenSolves();
-    if (approachNames(study).size() < 2)
-        std::fprintf(stderr,
-                     "note: the study has a single approach: nothing to compare (no comparisons in "
-                     "summary.json); the rest is written as usual\n");
     if (a.precision_deg > 0) {
         StudyDescription grown = study;
         const PrecisionTarget target{a.precision_deg, a.max_models};
@@ -70,7 +87,7 @@ int runStudyCommand(const StudyArgs& a) {
                         p.runs[r].best.c_str(), p.runs[r].second.c_str(),
                         p.runs[r].separated ? "separated" : "not separated");
         std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json\n", a.out.c_str());
-        return 0;
+        return finished(grown, a.out);
     }
     if (!a.quiet)
         std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
@@ -96,7 +113,7 @@ int runStudyCommand(const StudyArgs& a) {
     else
         std::printf("wrote shard %s to %s; when every shard is done: ankle merge SHARD_DIR... --out OUT\n",
                     options.shard.str().c_str(), a.out.c_str());
-    return 0;
+    return finished(study, a.out);
 }
 
 }  // namespace
@@ -160,7 +177,7 @@ void addMergeCommand(CLI::App& app, CommandResult& result) {
         const MergeResult r = mergeShards(*dirs, *out);
         std::printf("merged %d shards: %d candidates, %d accepted -> %s\n", r.shards, r.candidates, r.accepted,
                     out->c_str());
-        result.exit_code = 0;
+        result.exit_code = finished(studyFromManifest(readManifest(*out + "/" + study_files::kManifest)), *out);
     });
 }
 

@@ -9,7 +9,10 @@
   sensitivity `ankle sensitivity --samples 4` unsharded, and as shards 0/2 and 1/2 merged,
              give the same sensitivity.json;
   bad input  --precision 0, --max-models below a batch, --samples not a power of two, an
-             unknown run id: exit 2, one line on stderr, nothing written.
+             unknown run id: exit 2, one line on stderr, nothing written;
+  one approach  a study with a single approach (nothing to compare): exit 2 and one line on
+             stderr, STUDY:LINE of its approach, after writing the rest complete (summary.json
+             with empty comparisons, report.md saying so); the same through shards and merge.
 
 usage: cli_statistics.py --ankle PATH/TO/ankle
 """
@@ -30,6 +33,52 @@ def fail(case, why):
 
 def run(ankle, args):
     return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
+
+
+ONE_APPROACH_STUDY = """<?xml version="1.0"?>
+<ankle_study name="one approach" version="1">
+  <base_model file="{model}"/>
+  <approaches>
+    <approach name="strain-free" slack_factor="1"/>
+  </approaches>
+  <runs>
+    <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="12" seed="7"/>
+  </runs>
+</ankle_study>
+"""
+
+
+def one_approach(ankle, tmp):
+    model = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "xml", "planar_ankle.xml")
+    study = os.path.join(tmp, "one_approach.xml")
+    with open(study, "w", encoding="utf-8") as f:
+        f.write(ONE_APPROACH_STUDY.format(model=os.path.abspath(model)))
+    whole, s0, s1, merged = (os.path.join(tmp, n) for n in ("one", "one_s0", "one_s1", "one_merged"))
+    steps = [(["study", study, "--quiet", "--out", whole], whole, True),
+             (["study", study, "--quiet", "--shard", "0/2", "--out", s0], s0, False),
+             (["study", study, "--quiet", "--shard", "1/2", "--out", s1], s1, False),
+             (["merge", s0, s1, "--out", merged], merged, True)]
+    for args, out, complete in steps:
+        case = "one approach: " + " ".join(args[:1] + args[2:3] + args[4:5])
+        r = run(ankle, args)
+        lines = [l for l in r.stderr.splitlines() if l.strip()]
+        if r.returncode != 2 or len(lines) != 1:
+            fail(case, f"exit {r.returncode}, stderr {r.stderr!r}")
+            continue
+        if not lines[0].startswith(f"{study}:5: the study has a single approach ('strain-free'): nothing to compare"):
+            fail(case, f"message {lines[0]!r}")
+        if not complete:
+            continue
+        try:
+            summary = json.load(open(os.path.join(out, "summary.json")))
+            report = open(os.path.join(out, "report.md"), encoding="utf-8").read()
+        except OSError as e:
+            fail(case, f"outputs not written: {e}")
+            continue
+        if summary["candidates"] != 12 or any(run_["comparisons"] != [] for run_ in summary["runs"]):
+            fail(case, "summary.json is not the complete summary without comparisons")
+        if "Nothing to compare: the study has a single approach" not in report:
+            fail(case, "report.md does not say there is nothing to compare")
 
 
 def main():
@@ -106,6 +155,7 @@ def main():
                 fail("bad input", f"{' '.join(args)}: exit {r.returncode}, stderr {r.stderr!r}")
             if os.path.exists(bad):
                 fail("bad input", f"{' '.join(args)} wrote {bad}")
+        one_approach(ankle, tmp)
     if failures:
         sys.exit(1)
     print("all statistics checks passed")
