@@ -18,6 +18,7 @@ ankle_test(test_rest_strain test_rest_strain.cpp)
 ankle_test(test_response_table test_response_table.cpp)
 ankle_test(test_study_report test_study_report.cpp)
 ankle_test(test_figure_writer test_figure_writer.cpp)
+ankle_test(test_sensitivity_section test_sensitivity_section.cpp)
 ankle_test(test_fan_statistics test_fan_statistics.cpp)
 # The prestrain study (issue 3).
 ankle_test(test_study_generation test_study_generation.cpp)

@@ -7,7 +7,8 @@
   report     report.md has the comparison table, the generated findings and the paper's claim;
   precision  `--precision 5 --max-models 100` stops after one batch and writes precision.json;
   sensitivity `ankle sensitivity --samples 4` unsharded, and as shards 0/2 and 1/2 merged,
-             give the same sensitivity.json;
+             give the same sensitivity.json; moved into the study's directory, it becomes a
+             section of report.md with its bar chart;
   bad input  --precision 0, --max-models below a batch, --samples not a power of two, an
              unknown run id: exit 2, one line on stderr, nothing written;
   one approach  a study with a single approach (nothing to compare): exit 2 and one line on
@@ -145,6 +146,16 @@ def main():
                 fail("sensitivity", "merged shards differ from the unsharded analysis")
             if len(json.loads(a)["outputs"]) < 3:
                 fail("sensitivity", "too few outputs")
+            # The report picks up an analysis in a folder of the study's directory.
+            os.rename(whole, os.path.join(one, "sensitivity_run1"))
+            r = run(ankle, ["study", "--resume", "--quiet", "--out", one])
+            report = open(os.path.join(one, "report.md"), encoding="utf-8").read()
+            if r.returncode != 0 or "## Global sensitivity" not in report or \
+                    "### Run 1 (`sensitivity_run1/sensitivity.json`, N = 4 base samples" not in report:
+                fail("sensitivity in the report", f"exit {r.returncode}, no section in report.md: {r.stderr}")
+            figure = [l for l in report.splitlines() if l.startswith("![Sobol indices of run 1")]
+            if len(figure) != 1 or not os.path.exists(os.path.join(one, figure[0].split("](")[1].rstrip(")"))):
+                fail("sensitivity in the report", f"no bar chart linked and drawn: {figure}")
 
         bad = os.path.join(tmp, "bad")
         for args in (["study", "--precision", "0"], ["study", "--precision", "0.05", "--max-models", "50"],

@@ -11,6 +11,7 @@
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
+#include "app/report/sensitivity_section.h"
 #include "app/report/statistics_figures.h"
 #include "app/report/statistics_tables.h"
 #include "app/report/study_figures.h"
@@ -23,7 +24,8 @@ using namespace report;
 namespace {
 
 std::string markdown(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows,
-                     const std::vector<const CandidateRecord*>& sorted, const std::vector<FigureOutcome>& figures,
+                     const std::vector<const CandidateRecord*>& sorted,
+                     const std::vector<SensitivityFound>& sensitivity, const std::vector<FigureOutcome>& figures,
                      const GnuplotTerminal& term) {
     std::ostringstream md;
     md << "# Prestrain study" << (study.name.empty() ? "" : ": " + study.name) << "\n\n";
@@ -52,7 +54,8 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
        << neutralZoneTable(study, summary, rows) << paperFindings(study, summary, rows) << comparisonTable(rows)
-       << statisticalFindings(rows) << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
+       << statisticalFindings(rows) << paperClaimVerdict(rows) << rejectionsSection(sorted, rows)
+       << sensitivitySection(sensitivity);
 
     // Figures.
     md << "## Figures\n\n";
@@ -86,6 +89,8 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
     std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
     for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
+    const std::vector<SensitivityFound> sensitivity = findSensitivityAnalyses(dir, study.name, study.source_file);
+    for (FigurePlan& plan : sensitivityFigurePlans(sensitivity)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
@@ -119,7 +124,7 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
             for (const char* ext : {".png", ".svg"}) ::unlink((fig_dir + "/" + plan.stem + ext).c_str());
     }
 
-    writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, figures, term));
+    writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, sensitivity, figures, term));
 }
 
 }  // namespace ankle
