@@ -75,18 +75,28 @@ int runStudyCommand(const StudyArgs& a) {
                                                     : readDefaultStudy();
 
     keepHeapBetweenSolves();
-    if (a.precision_deg > 0) {
+    // A precision study resumes as one, to the target it was started with unless told.
+    const bool precision = a.precision_deg > 0 || (resuming && old.precision_deg > 0);
+    if (precision) {
         StudyDescription grown = study;
-        const PrecisionTarget target{a.precision_deg, a.max_models};
-        const PrecisionResult p = sampleToPrecision(grown, target, options.threads, !a.quiet);
-        writePrecisionStudy(grown, p, target, a.out);
+        const PrecisionTarget target{a.precision_deg > 0 ? a.precision_deg : old.precision_deg,
+                                     a.precision_deg > 0 ? a.max_models : old.precision_max_models};
+        const PrecisionRun run = runPrecisionStudy(grown, target, options.threads, !a.quiet, a.out, a.resume);
+        if (run.interrupted_by != 0) {
+            std::fprintf(stderr,
+                         "study interrupted: %s holds the records so far; continue with: ankle study %s%s--out %s "
+                         "--resume\n",
+                         a.out.c_str(), a.study.c_str(), a.study.empty() ? "" : " ", a.out.c_str());
+            return 128 + run.interrupted_by;
+        }
+        const PrecisionResult& p = run.result;
         for (std::size_t r = 0; r < p.runs.size(); ++r)
             std::printf("run %s: %d candidates, %s (widest half-width %.4f deg; %s vs %s %s)\n",
                         grown.runs[r].id.c_str(), p.runs[r].candidates,
                         p.runs[r].converged ? "converged" : "stopped at --max-models", p.runs[r].worst_half_width_deg,
                         p.runs[r].best.c_str(), p.runs[r].second.c_str(),
                         p.runs[r].separated ? "separated" : "not separated");
-        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json\n", a.out.c_str());
+        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json, study.json\n", a.out.c_str());
         return finished(grown, a.out);
     }
     if (!a.quiet)
@@ -152,8 +162,7 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
                             "approach is separated from the second")
             ->check(CLI::Number & positive)
             ->excludes("--models")
-            ->excludes("--shard")
-            ->excludes("--resume");
+            ->excludes("--shard");
     cmd->add_option("--max-models", a->max_models, "With --precision: at most this many candidates per run")
         ->check(CLI::Validator(
             [](std::string& text) {

@@ -6,6 +6,8 @@
              same summary.json bytes with 1 and 2 threads;
   report     report.md has the comparison table, the generated findings and the paper's claim;
   precision  `--precision 5 --max-models 100` stops after one batch and writes precision.json;
+             a precision study whose records were cut short resumes (`--resume`) to the bytes
+             of one never stopped, and refuses another target;
   sensitivity `ankle sensitivity --samples 4` unsharded, and as shards 0/2 and 1/2 merged,
              give the same sensitivity.json; moved into the study's directory, it becomes a
              section of report.md with its bar chart;
@@ -82,6 +84,42 @@ def one_approach(ankle, tmp):
             fail(case, "report.md does not say there is nothing to compare")
 
 
+def precision_resume(ankle, tmp):
+    """A precision study cut short (its records truncated mid-line, as a crash leaves them) and
+    resumed gives the bytes of one never stopped; so does resuming the complete study."""
+    full, cut = os.path.join(tmp, "prec_full"), os.path.join(tmp, "prec_cut")
+    args = ["study", "--precision", "0.3", "--max-models", "300", "--threads", "2", "--quiet"]
+    r = run(ankle, args + ["--out", full])
+    if r.returncode != 0:
+        fail("precision resume", f"exit {r.returncode}: {r.stderr}")
+        return
+    manifest = json.load(open(os.path.join(full, "study.json")))
+    if manifest.get("precision_deg") != 0.3 or manifest.get("max_models") != 300 or not manifest["finished"]:
+        fail("precision resume", f"study.json does not hold the target: {manifest}")
+    counts = [x["candidates"] for x in json.load(open(os.path.join(full, "precision.json")))["runs"]]
+    if max(counts) <= 100:
+        fail("precision resume", f"the test needs a run of several batches, got {counts}")
+    os.makedirs(cut)
+    lines = open(os.path.join(full, "candidates.jsonl"), "rb").read().split(b"\n")
+    # Run 1 complete or nearly, run 2 inside a batch, the rest not started, a line cut short.
+    keep = counts[0] + 50
+    with open(os.path.join(cut, "candidates.jsonl"), "wb") as f:
+        f.write(b"\n".join(lines[:keep]) + b"\n" + lines[keep][:40])
+    with open(os.path.join(cut, "study.json"), "w") as f:
+        json.dump(dict(manifest, finished=False), f)
+    for attempt in ("after a crash", "when complete"):
+        r = run(ankle, ["study", "--resume", "--quiet", "--threads", "1", "--out", cut])
+        if r.returncode != 0:
+            fail("precision resume", f"{attempt}: exit {r.returncode}: {r.stderr}")
+            return
+        for name in ("candidates.jsonl", "summary.json", "precision.json", "report.md"):
+            if open(os.path.join(full, name), "rb").read() != open(os.path.join(cut, name), "rb").read():
+                fail("precision resume", f"{attempt}: {name} differs from the study never stopped")
+    r = run(ankle, ["study", "--resume", "--quiet", "--precision", "0.2", "--out", cut])
+    if r.returncode == 0 or "another study or precision target" not in r.stderr:
+        fail("precision resume", f"resumed to another target: exit {r.returncode}, {r.stderr!r}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--ankle", required=True)
@@ -130,6 +168,8 @@ def main():
                 fail("precision", f"counts {[x['candidates'] for x in p['runs']]}")
             if json.load(open(os.path.join(prec, "summary.json")))["candidates"] != 100 * len(p["runs"]):
                 fail("precision", "summary.json does not hold the batches")
+
+        precision_resume(ankle, tmp)
 
         whole, s0, s1_, merged = (os.path.join(tmp, n) for n in ("whole", "s0", "s1", "merged"))
         common = ["sensitivity", "--run", "1", "--samples", "4", "--threads", "2", "--quiet"]

@@ -43,9 +43,24 @@ struct PrecisionResult {
 PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget& target, int threads, bool progress);
 
 // Writes the records, summary.json and report.md into `dir` (taking its lock; a stale
-// study.json is removed, since the counts come from the rule and not from the description,
-// so such a directory is not resumed).
+// study.json is removed: the records were not kept as they came, so there is nothing to
+// resume).
 void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
                          const std::string& dir);
+
+// The command's precision study, resumable: in `dir` (locked throughout) a study.json with
+// the target, and candidates.jsonl appended and flushed as each record comes, so that an
+// interrupted study (SIGINT, SIGTERM: `interrupted_by`) or a crash continues with `resume`
+// from its records: each run's checks are made again at its batch boundaries, so a resumed
+// study takes the same candidates, and writes the same bytes, as one never stopped. When it
+// completes, candidates.jsonl is rewritten in (run, index) order and the outputs of
+// writePrecisionStudy are written, with study.json marked finished.
+struct PrecisionRun {
+    PrecisionResult result;
+    int reused = 0;          // records read back
+    int interrupted_by = 0;  // the signal, when stopped early (nothing final written)
+};
+PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& target, int threads, bool progress,
+                               const std::string& dir, bool resume);
 
 }  // namespace ankle

@@ -96,6 +96,7 @@ std::string manifestJson(const StudyManifest& m) {
     w.field("threads", m.threads);
     w.field("planned", m.planned);
     w.field("finished", m.finished);
+    if (m.precision_deg > 0) w.field("precision_deg", m.precision_deg).field("max_models", m.precision_max_models);
     w.field("study_xml", m.study_xml);
     w.field("base_model_xml", m.base_model_xml);
     w.endObject();
@@ -123,6 +124,10 @@ StudyManifest readManifest(const std::string& path) {
             m.seeds.push_back(static_cast<std::uint64_t>(seed.asInt64()));
         m.planned = v.at("planned").asInt();
         m.finished = v.at("finished").asBool();
+        if (const JsonValue* p = v.find("precision_deg")) {
+            m.precision_deg = p->asNumber();
+            m.precision_max_models = v.at("max_models").asInt();
+        }
         m.study_xml = v.at("study_xml").asString();
         m.base_model_xml = v.at("base_model_xml").asString();
         return m;
@@ -137,7 +142,8 @@ StudyDescription studyFromManifest(const StudyManifest& m) {
 
 bool sameStudy(const StudyManifest& a, const StudyManifest& b) {
     return a.study_file == b.study_file && a.study_xml == b.study_xml && a.base_model_name == b.base_model_name &&
-           a.base_model_xml == b.base_model_xml && a.models == b.models;
+           a.base_model_xml == b.base_model_xml && a.models == b.models && a.precision_deg == b.precision_deg &&
+           a.precision_max_models == b.precision_max_models;
 }
 
 }  // namespace ankle

@@ -25,6 +25,10 @@ struct StudyManifest {
     int planned = 0;                   // candidates in this directory's share
     std::vector<std::uint64_t> seeds;  // per run, for people reading the file
     bool finished = false;             // every planned record is in candidates.jsonl
+    // A study sampled to a precision (`--precision`): its target, 0 for an ordinary study
+    // (and then not written, so an ordinary manifest keeps its bytes).
+    double precision_deg = 0;
+    int precision_max_models = 0;
 };
 
 // `study` as read, with --models (`models` > 0) applied; throws std::invalid_argument if
@@ -39,7 +43,7 @@ StudyManifest readManifest(const std::string& path);
 StudyDescription studyFromManifest(const StudyManifest& manifest);
 
 // Whether two manifests describe the same study with the same candidates (inputs and
-// --models); threads, shard and progress may differ.
+// --models, the precision target); threads, shard and progress may differ.
 bool sameStudy(const StudyManifest& a, const StudyManifest& b);
 
 }  // namespace ankle
