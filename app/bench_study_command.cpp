@@ -74,6 +74,13 @@ void printReportBreakdown(const StudyDescription& study, const std::vector<Candi
             std::printf("    %-24s %6.3f s wall, %.3f s cpu\n", plan.stem.c_str(), t.wall_s, t.cpu_s);
         }
         std::printf("  %s figures, one at a time: %.3f s wall, %.3f s cpu\n", what, sum.wall_s, sum.cpu_s);
+        // As the report draws them: one gnuplot process for the lot.
+        std::vector<const report::FigurePlan*> all;
+        for (const report::FigurePlan& plan : plans) all.push_back(&plan);
+        const PhaseClock clock;
+        writer.drawBatch(all);
+        const PhaseTime t = clock.elapsed();
+        std::printf("  %s figures, one gnuplot process: %.3f s wall, %.3f s cpu\n", what, t.wall_s, t.cpu_s);
     };
     drawAll("study", report::studyFigurePlans(study, summary, rows, sorted));
     drawAll("statistics", report::statisticsFigurePlans(rows, sorted));
