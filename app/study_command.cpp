@@ -29,6 +29,27 @@ struct StudyArgs {
     int max_models = kPrecisionDefaultMax;
 };
 
+// A study with one approach has nothing to compare: its outputs are written complete (the
+// summary without comparisons), and then it is refused as bad input (issue 10), at the
+// approach's line. Empty when the study has two or more.
+std::string singleApproachMessage(const StudyDescription& study, const std::string& out) {
+    const std::vector<std::string> names = approachNames(study);
+    if (names.size() >= 2) return {};
+    const int line = study.approaches.empty() ? 0 : study.approaches.front().line;
+    const std::string where = study.source_file + (line > 0 ? ":" + std::to_string(line) : "");
+    return where + ": the study has a single approach" + (names.empty() ? "" : " ('" + names.front() + "')") +
+           ": nothing to compare, so summary.json has no comparisons; the rest was written to " + out;
+}
+
+// The exit code of a study whose outputs were written: 2 (with its one message) for a study
+// with a single approach, else 0.
+int finished(const StudyDescription& study, const std::string& out) {
+    const std::string single = singleApproachMessage(study, out);
+    if (single.empty()) return 0;
+    std::fprintf(stderr, "%s\n", single.c_str());
+    return 2;
+}
+
 int defaultThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 int runStudyCommand(const StudyArgs& a) {
@@ -54,23 +75,29 @@ int runStudyCommand(const StudyArgs& a) {
                                                     : readDefaultStudy();
 
     keepHeapBetweenSolves();
-    if (approachNames(study).size() < 2)
-        std::fprintf(stderr,
-                     "note: the study has a single approach: nothing to compare (no comparisons in "
-                     "summary.json); the rest is written as usual\n");
-    if (a.precision_deg > 0) {
+    // A precision study resumes as one, to the target it was started with unless told.
+    const bool precision = a.precision_deg > 0 || (resuming && old.precision_deg > 0);
+    if (precision) {
         StudyDescription grown = study;
-        const PrecisionTarget target{a.precision_deg, a.max_models};
-        const PrecisionResult p = sampleToPrecision(grown, target, options.threads, !a.quiet);
-        writePrecisionStudy(grown, p, target, a.out);
+        const PrecisionTarget target{a.precision_deg > 0 ? a.precision_deg : old.precision_deg,
+                                     a.precision_deg > 0 ? a.max_models : old.precision_max_models};
+        const PrecisionRun run = runPrecisionStudy(grown, target, options.threads, !a.quiet, a.out, a.resume);
+        if (run.interrupted_by != 0) {
+            std::fprintf(stderr,
+                         "study interrupted: %s holds the records so far; continue with: ankle study %s%s--out %s "
+                         "--resume\n",
+                         a.out.c_str(), a.study.c_str(), a.study.empty() ? "" : " ", a.out.c_str());
+            return 128 + run.interrupted_by;
+        }
+        const PrecisionResult& p = run.result;
         for (std::size_t r = 0; r < p.runs.size(); ++r)
             std::printf("run %s: %d candidates, %s (widest half-width %.4f deg; %s vs %s %s)\n",
                         grown.runs[r].id.c_str(), p.runs[r].candidates,
                         p.runs[r].converged ? "converged" : "stopped at --max-models", p.runs[r].worst_half_width_deg,
                         p.runs[r].best.c_str(), p.runs[r].second.c_str(),
                         p.runs[r].separated ? "separated" : "not separated");
-        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json\n", a.out.c_str());
-        return 0;
+        std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json, study.json\n", a.out.c_str());
+        return finished(grown, a.out);
     }
     if (!a.quiet)
         std::fprintf(stderr, "study: %s (%s), %zu runs, shard %s, %d threads -> %s\n", study.name.c_str(),
@@ -96,7 +123,7 @@ int runStudyCommand(const StudyArgs& a) {
     else
         std::printf("wrote shard %s to %s; when every shard is done: ankle merge SHARD_DIR... --out OUT\n",
                     options.shard.str().c_str(), a.out.c_str());
-    return 0;
+    return finished(study, a.out);
 }
 
 }  // namespace
@@ -135,8 +162,7 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
                             "approach is separated from the second")
             ->check(CLI::Number & positive)
             ->excludes("--models")
-            ->excludes("--shard")
-            ->excludes("--resume");
+            ->excludes("--shard");
     cmd->add_option("--max-models", a->max_models, "With --precision: at most this many candidates per run")
         ->check(CLI::Validator(
             [](std::string& text) {
@@ -160,7 +186,7 @@ void addMergeCommand(CLI::App& app, CommandResult& result) {
         const MergeResult r = mergeShards(*dirs, *out);
         std::printf("merged %d shards: %d candidates, %d accepted -> %s\n", r.shards, r.candidates, r.accepted,
                     out->c_str());
-        result.exit_code = 0;
+        result.exit_code = finished(studyFromManifest(readManifest(*out + "/" + study_files::kManifest)), *out);
     });
 }
 

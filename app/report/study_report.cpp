@@ -3,7 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -11,6 +11,7 @@
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
+#include "app/report/sensitivity_section.h"
 #include "app/report/statistics_figures.h"
 #include "app/report/statistics_tables.h"
 #include "app/report/study_figures.h"
@@ -23,7 +24,8 @@ using namespace report;
 namespace {
 
 std::string markdown(const StudyDescription& study, const StudySummary& summary, const std::vector<RunRow>& rows,
-                     const std::vector<const CandidateRecord*>& sorted, const std::vector<FigureOutcome>& figures,
+                     const std::vector<const CandidateRecord*>& sorted,
+                     const std::vector<SensitivityFound>& sensitivity, const std::vector<FigureOutcome>& figures,
                      const GnuplotTerminal& term) {
     std::ostringstream md;
     md << "# Prestrain study" << (study.name.empty() ? "" : ": " + study.name) << "\n\n";
@@ -52,7 +54,8 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
 
     md << runsTable(summary, rows) << prestrainTable(study, summary, rows) << errorTable(study, summary, rows)
        << neutralZoneTable(study, summary, rows) << paperFindings(study, summary, rows) << comparisonTable(rows)
-       << statisticalFindings(rows) << paperClaimVerdict(rows) << rejectionsSection(sorted, rows);
+       << statisticalFindings(rows) << paperClaimVerdict(rows) << rejectionsSection(sorted, rows)
+       << sensitivitySection(sensitivity);
 
     // Figures.
     md << "## Figures\n\n";
@@ -86,34 +89,42 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
     std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
     for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
+    const std::vector<SensitivityFound> sensitivity = findSensitivityAnalyses(dir, study.name, study.source_file);
+    for (FigurePlan& plan : sensitivityFigurePlans(sensitivity)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;
     if (term.available) {
-        // gnuplot renders each figure on one core: two or more at once on a multi-core machine.
+        // gnuplot renders on one core, and most of a small figure's cost is gnuplot starting:
+        // one batch of figures per core, each batch one gnuplot process.
+        const std::size_t workers =
+            std::min<std::size_t>(plans.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+        std::vector<std::vector<std::size_t>> batches(workers);
+        for (std::size_t i = 0; i < plans.size(); ++i) batches[i % workers].push_back(i);
         figures.resize(plans.size());
-        std::atomic<std::size_t> next{0};
-        auto drawSome = [&] {
+        auto drawBatch = [&](const std::vector<std::size_t>& batch) {
             FigureWriter writer(fig_dir, term);
-            for (std::size_t i; (i = next++) < plans.size();) {
-                figures[i] = writer.draw(plans[i]);
+            std::vector<const FigurePlan*> mine;
+            for (std::size_t i : batch) mine.push_back(&plans[i]);
+            const std::vector<FigureOutcome> drawn = writer.drawBatch(mine);
+            for (std::size_t j = 0; j < batch.size(); ++j) {
+                figures[batch[j]] = drawn[j];
                 // A figure of the other format left by an earlier report would now be stale.
-                const std::string other = fig_dir + "/" + plans[i].stem + (term.extension == ".png" ? ".svg" : ".png");
+                const std::string other =
+                    fig_dir + "/" + plans[batch[j]].stem + (term.extension == ".png" ? ".svg" : ".png");
                 ::unlink(other.c_str());
             }
         };
-        const std::size_t workers =
-            std::min<std::size_t>(plans.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
         std::vector<std::thread> threads;
-        for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(drawSome);
-        drawSome();
+        for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(drawBatch, std::cref(batches[t]));
+        if (workers > 0) drawBatch(batches[0]);
         for (std::thread& t : threads) t.join();
     } else {
         for (const FigurePlan& plan : plans)
             for (const char* ext : {".png", ".svg"}) ::unlink((fig_dir + "/" + plan.stem + ext).c_str());
     }
 
-    writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, figures, term));
+    writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, sensitivity, figures, term));
 }
 
 }  // namespace ankle
