@@ -2,6 +2,7 @@
 add_library(ankle_model
   force_laws.cpp
   joint_forces.cpp
+  generalized_loads.cpp
   force_elements.cpp
   ankle_system.cpp
   energy_goal.cpp

@@ -31,28 +31,26 @@ public:
             selection_.push_back(unit ? static_cast<int>(row) : -1);
             if (!unit) selects_ = false;
         }
+        planar_ = selects_ && H_.cols() == 3 && selection_[0] == 2 && selection_[1] == 3 && selection_[2] == 4;
     }
 
     int dofs() const { return static_cast<int>(H_.cols()); }
     const MotionMap& motionMap() const { return H_; }
     const JointForces& forces() const { return forces_; }
 
+    // Q and (when asked) K at `pose` under sweep moment M [N·m]. A planar joint takes the
+    // path of planarAt(); everything else JointForces::evaluate and the mobilities' gather.
     void at(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out, bool with_stiffness) const {
-        forces_.evaluate(pose, sweep_moment_Nm, eval_, with_stiffness);
-        const int n = dofs();
-        if (selects_) {
-            out.Q.resize(n);
-            for (int i = 0; i < n; ++i) out.Q[i] = eval_.wrench[selection_[i]];
-            if (with_stiffness) {
-                out.K.resize(n, n);
-                for (int j = 0; j < n; ++j)
-                    for (int i = 0; i < n; ++i) out.K(i, j) = -eval_.dwrench(selection_[i], selection_[j]);
-            }
-        } else {
-            out.Q.noalias() = H_.transpose() * eval_.wrench;
-            if (with_stiffness) out.K.noalias() = -(H_.transpose() * eval_.dwrench * H_);
-        }
+        if (planar_) planarAt(pose, sweep_moment_Nm, out, with_stiffness);
+        else generalAt(pose, sweep_moment_Nm, out, with_stiffness);
     }
+    // The general path, for every joint: the whole 6-D wrench and its derivative, gathered.
+    void generalAt(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out, bool with_stiffness) const;
+    // The planar joint's path (mobilities θz, x, y): the same operations in the same order
+    // as generalAt(), so the same bits, but only for the wrench's three components and the
+    // stiffness's 3 × 3 block the mobilities select, without the 6 × 6 temporaries.
+    void planarAt(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out, bool with_stiffness) const;
+    bool planarPath() const { return planar_; }
 
     // The pose displaced by generalized displacements du.
     Pose displaced(const Pose& pose, const GenVector& du) const { return pose.displaced(H_ * du); }
@@ -65,6 +63,7 @@ private:
     const MotionMap& H_;
     std::vector<int> selection_;  // the displacement component of each mobility
     bool selects_ = true;
+    bool planar_ = false;  // the mobilities are the displacement's θz, x and y
     mutable ForceEvaluation eval_;
 };
 

@@ -1,6 +1,7 @@
 #include "model/joint_forces.h"
 
 #include <Eigen/Geometry>
+#include <atomic>
 
 #include "description/joint_types.h"
 #include "description/validate.h"
@@ -23,6 +24,11 @@ bool onFixed(const ModelDescription& model, const std::string& body) {
 }
 
 }  // namespace
+
+std::uint64_t JointForces::nextGeneration() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
 
 Pose Pose::displaced(const Vector6& d) const {
     Pose out;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,13 @@ public:
     int ligamentCount() const { return ligament_count_; }
     const CentralElement& ligament(int i) const { return elements_[i]; }
     // Re-prestrain: set ligament i's slack length [mm].
-    void setSlackLength(int i, double slack_mm) { elements_[i].slack_mm = slack_mm; }
+    void setSlackLength(int i, double slack_mm) {
+        elements_[i].slack_mm = slack_mm;
+        generation_ = nextGeneration();
+    }
+    // Changes whenever the parameters may have: equal generations, equal forces (a copy
+    // keeps its original's). What lets a solver reuse an evaluation.
+    std::uint64_t generation() const { return generation_; }
 
     // The external load at sweep moment M [N·m]: moment [N·mm] and force [N] in the fixed frame.
     Vector6 externalWrench(double sweep_moment_Nm) const;
@@ -93,6 +100,9 @@ private:
     Eigen::Vector3d sweep_axis_;
     Eigen::Vector3d constant_moment_Nmm_;
     Eigen::Vector3d constant_force_N_;
+    std::uint64_t generation_ = nextGeneration();
+
+    static std::uint64_t nextGeneration();
 };
 
 }  // namespace ankle

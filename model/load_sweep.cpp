@@ -51,7 +51,7 @@ private:
     Pose predict(const Pose& from, double M0, double M1) const {
         const GeneralizedLoads& loads = solver_.loads();
         GeneralizedState at;
-        loads.at(from, M0, at, true);
+        solver_.stateAt(from, M0, at);  // where the last step's Newton ended: kept
         const Eigen::LLT<GenMatrix> llt(0.5 * (at.K + at.K.transpose()));
         if (llt.info() != Eigen::Success) return from;
         const Vector6 dw = loads.forces().externalWrench(M1) - loads.forces().externalWrench(M0);
@@ -59,7 +59,7 @@ private:
         if (!du.allFinite()) return from;
         const Pose predicted = loads.displaced(from, du);
         GeneralizedState at_predicted;
-        loads.at(predicted, M1, at_predicted, false);
+        solver_.stateAt(predicted, M1, at_predicted);  // with K, kept for Newton's start there
         const double r_from = GeneralizedLoads::residualNorm(at.Q + loads.motionMap().transpose() * dw);
         const double r_predicted = GeneralizedLoads::residualNorm(at_predicted.Q);
         return r_predicted < r_from ? predicted : from;

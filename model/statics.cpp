@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "model/energy_goal.h"
@@ -65,12 +66,45 @@ Eigen::Vector2d eigenvalueRange(const GenMatrix& S) {
 
 }  // namespace
 
+namespace {
+
+bool sameBits(const Pose& a, const Pose& b) {
+    return std::memcmp(a.R.data(), b.R.data(), sizeof(double) * 9) == 0 &&
+           std::memcmp(a.p_mm.data(), b.p_mm.data(), sizeof(double) * 3) == 0;
+}
+
+}  // namespace
+
+bool StaticsSolver::findKept(const Pose& pose, double M, GeneralizedState& out) const {
+    const std::uint64_t generation = loads_.forces().generation();
+    for (const KeptState& k : kept_)
+        if (k.generation == generation && std::memcmp(&k.moment_Nm, &M, sizeof M) == 0 && sameBits(k.pose, pose)) {
+            out = k.state;
+            return true;
+        }
+    return false;
+}
+
+void StaticsSolver::keep(int slot, const Pose& pose, double M, const GeneralizedState& state) const {
+    KeptState& k = kept_[slot];
+    k.generation = loads_.forces().generation();
+    k.moment_Nm = M;
+    k.pose = pose;
+    k.state = state;
+}
+
+void StaticsSolver::stateAt(const Pose& pose, double M, GeneralizedState& out) const {
+    if (findKept(pose, M, out)) return;
+    loads_.at(pose, M, out, true);
+    keep(1, pose, M, out);
+}
+
 Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iterations) const {
     Equilibrium e;
     e.path = SolverPath::Newton;
     GeneralizedState at, trial_at;
     Pose pose = start;
-    loads_.at(pose, M, at, true);
+    if (!findKept(pose, M, at)) loads_.at(pose, M, at, true);
     double mu = 0;  // 0: plain Newton; > 0: damped
     for (int it = 0;; ++it) {
         if (!at.Q.allFinite() || !at.K.allFinite()) {
@@ -132,10 +166,7 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
         }
     }
     e.pose = pose;
-    last_state_ = at;
-    last_pose_ = pose;
-    last_moment_Nm_ = M;
-    last_valid_ = true;
+    keep(0, pose, M, at);
     return e;
 }
 
@@ -189,10 +220,7 @@ Equilibrium StaticsSolver::ipopt(const Pose& start, double M, int max_iterations
 
 void StaticsSolver::finish(Equilibrium& e, double M) const {
     GeneralizedState at;
-    if (last_valid_ && last_moment_Nm_ == M && last_pose_.p_mm == e.pose.p_mm && last_pose_.R == e.pose.R)
-        std::swap(at, last_state_);  // the same evaluation newton() ended with
-    else loads_.at(e.pose, M, at, true);
-    last_valid_ = false;
+    if (!findKept(e.pose, M, at)) loads_.at(e.pose, M, at, true);
     e.Q = at.Q;
     e.residual = GeneralizedLoads::residualNorm(at.Q);
     if (!at.Q.allFinite() || !at.K.allFinite() || !e.pose.p_mm.allFinite()) {

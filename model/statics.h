@@ -11,6 +11,7 @@
 // ends on the same test, Σ|Q_i| < tolerance over all the joint's mobilities.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "model/ankle_system.h"
@@ -67,6 +68,9 @@ public:
     // Ipopt's iterations for confirming a point Newton solved with a near-singular stiffness.
     static constexpr int kConfirmIterations = 30;
 
+    // Q and K at (pose, M): a kept evaluation at those bits, or a new one, then kept.
+    void stateAt(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out) const;
+
     const GeneralizedLoads& loads() const { return loads_; }
     const SolverSettings& settings() const { return settings_; }
 
@@ -77,12 +81,19 @@ private:
     AnkleSystem& system_;
     GeneralizedLoads loads_;
     SolverSettings settings_;
-    // The state newton() ended at, so that finish() need not evaluate it again: valid for
-    // the next finish() only, and only for that pose and moment.
-    mutable GeneralizedState last_state_;
-    mutable Pose last_pose_;
-    mutable double last_moment_Nm_ = 0;
-    mutable bool last_valid_ = false;
+    // Evaluations kept for reuse, keyed by the forces' generation, the moment and the
+    // pose's bits (so a reused one is the evaluation itself): [0] where newton() last
+    // ended, which finish() and the next load step's predictor evaluate again; [1] the
+    // last one stateAt() made, the predictor's, where the next newton() starts.
+    struct KeptState {
+        std::uint64_t generation = 0;  // 0: empty
+        double moment_Nm = 0;
+        Pose pose;
+        GeneralizedState state;
+    };
+    bool findKept(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out) const;
+    void keep(int slot, const Pose& pose, double sweep_moment_Nm, const GeneralizedState& state) const;
+    mutable KeptState kept_[2];
 };
 
 }  // namespace ankle

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstring>
+#include <random>
 
 #include "model/ankle_system.h"
 #include "model/generalized_loads.h"
@@ -147,6 +149,39 @@ TEST(AnkleSystem, PlanarJointProjectsOntoTheSagittalPlane) {
     const CentralElement& medial = forces.elements()[6];
     const CentralElement& lateral = forces.elements()[7];
     EXPECT_EQ(medial.on_fixed_mm, lateral.on_fixed_mm);
+}
+
+// The planar path must give the general path's bits (the study's results depend on them),
+// at loaded and slack poses, with contacts pressed or open, for both ligament laws.
+TEST(GeneralizedLoads, PlanarPathGivesTheGeneralPathsBits) {
+    for (const char* file : {"planar_ankle.xml", "planar_ankle_blankevoort.xml"}) {
+        const ModelDescription model = test::referenceModel(file);
+        AnkleSystem system(model);
+        const GeneralizedLoads loads(system.forces(), system.motionMap());
+        ASSERT_TRUE(loads.planarPath());
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> angle(-0.8, 0.8), shift(-1.5, 1.5), moment(-5, 5);
+        int loaded = 0;
+        for (int k = 0; k < 20000; ++k) {
+            GenVector du(3);
+            du << angle(rng), shift(rng), shift(rng);
+            if (k % 4 == 0) du *= 1e-3;  // near the reference pose, where cables are near slack
+            const Pose pose = loads.displaced(Pose{}, du);
+            const double M = k % 5 == 0 ? 0.0 : moment(rng);
+            for (const bool with_stiffness : {false, true}) {
+                GeneralizedState fast, general;
+                loads.planarAt(pose, M, fast, with_stiffness);
+                loads.generalAt(pose, M, general, with_stiffness);
+                ASSERT_EQ(fast.Q.size(), 3);
+                ASSERT_EQ(0, std::memcmp(fast.Q.data(), general.Q.data(), 3 * sizeof(double))) << "pose " << k;
+                if (!with_stiffness) continue;
+                ASSERT_EQ(fast.K.rows(), 3);
+                ASSERT_EQ(0, std::memcmp(fast.K.data(), general.K.data(), 9 * sizeof(double))) << "pose " << k;
+                loaded += general.K.squaredNorm() > 0;
+            }
+        }
+        EXPECT_GT(loaded, 10000) << file;  // most poses load something
+    }
 }
 
 }  // namespace
