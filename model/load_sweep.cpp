@@ -19,8 +19,8 @@ namespace {
 
 class Continuation {
 public:
-    Continuation(AnkleSystem& system, const SolverSettings& settings)
-        : solver_(system, settings), settings_(settings) {}
+    Continuation(AnkleSystem& system, const SolverSettings& settings, EigenvalueReport eigenvalues)
+        : solver_(system, settings, eigenvalues), settings_(settings) {}
 
     RestLocation rest(const Pose& start, int& solves) {
         ++solves;
@@ -71,8 +71,9 @@ private:
 
 }  // namespace
 
-SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings) {
-    Continuation c(system, settings);
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings,
+                       EigenvalueReport eigenvalues) {
+    Continuation c(system, settings, eigenvalues);
     SweepResult out;
     RestLocation rest = c.rest(Pose{}, out.solves_);
     out.rest = std::move(rest.equilibrium);

@@ -29,7 +29,9 @@ struct SweepResult {
     int solves_ = 0;
 };
 
-// Solves the rest and the sweep of `load` on `system` with `settings`.
-SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings);
+// Solves the rest and the sweep of `load` on `system` with `settings`; `eigenvalues` as
+// for StaticsSolver (the study asks for WhenUndecided: it keeps no eigenvalue).
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings,
+                       EigenvalueReport eigenvalues = EigenvalueReport::Always);
 
 }  // namespace ankle

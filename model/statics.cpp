@@ -5,10 +5,12 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "model/energy_goal.h"
 #include "model/ipopt_statics.h"
+#include "model/small_linear_algebra.h"
 
 namespace ankle {
 
@@ -34,8 +36,8 @@ const char* reasonName(FailureReason reason) {
     return "none";
 }
 
-StaticsSolver::StaticsSolver(AnkleSystem& system, const SolverSettings& settings)
-    : system_(system), loads_(system.forces(), system.motionMap()), settings_(settings) {}
+StaticsSolver::StaticsSolver(AnkleSystem& system, const SolverSettings& settings, EigenvalueReport eigenvalues)
+    : system_(system), loads_(system.forces(), system.motionMap()), settings_(settings), eigenvalues_(eigenvalues) {}
 
 namespace {
 
@@ -64,9 +66,45 @@ Eigen::Vector2d eigenvalueRange(const GenMatrix& S) {
     return {eig.eigenvalues().minCoeff(), eig.eigenvalues().maxCoeff()};
 }
 
-}  // namespace
+// Whether the Cholesky factorisation of K's symmetric part succeeds, and K⁻¹Q by LU with
+// partial pivoting: a planar joint's 3 × 3 written out (model/small_linear_algebra.h,
+// the same bits as Eigen's), other joints through Eigen.
+bool symmetricPartPositiveDefinite(const GenMatrix& K) {
+    if (K.rows() == 3) return symmetricPartCholeskySucceeds3(K);
+    return Eigen::LLT<GenMatrix>(0.5 * (K + K.transpose())).info() == Eigen::Success;
+}
 
-namespace {
+GenVector luSolve(const GenMatrix& A, const GenVector& b) {
+    if (A.rows() == 3) return partialPivLuSolve3(A, b);
+    return Eigen::PartialPivLU<GenMatrix>(A).solve(b);
+}
+
+// Whether S − τI has a Cholesky factorisation with τ = 2·kNearSingular·‖S‖∞ (a bound on
+// |λmax|): then λmin > τ less roundoff of order n·ε·‖S‖∞, far above kNearSingular·|λmax|,
+// and eigenvalues computed to within roundoff would say stable and well conditioned too.
+bool certainlyWellConditioned(const GenMatrix& S) {
+    const int n = static_cast<int>(S.rows());
+    double norm = 0;  // ‖S‖∞, the largest absolute row sum
+    for (int i = 0; i < n; ++i) {
+        double row = 0;
+        for (int j = 0; j < n; ++j) row += std::abs(S(i, j));
+        norm = std::max(norm, row);
+    }
+    const double tau = 2 * StaticsSolver::kNearSingular * norm;
+    double L[6][6];
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) {
+            double sum = S(i, j) - (i == j ? tau : 0.0);
+            for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
+            if (i == j) {
+                if (!(sum > 0)) return false;
+                L[i][i] = std::sqrt(sum);
+            } else {
+                L[i][j] = sum / L[j][j];
+            }
+        }
+    return true;
+}
 
 bool sameBits(const Pose& a, const Pose& b) {
     return std::memcmp(a.R.data(), b.R.data(), sizeof(double) * 9) == 0 &&
@@ -124,9 +162,8 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
         bool accepted = false;
         if (mu == 0) {
             // Newton: K du = Q, with a backtracking line search on ½|Q|².
-            const Eigen::LLT<GenMatrix> llt(0.5 * (at.K + at.K.transpose()));
-            if (llt.info() == Eigen::Success) {
-                const GenVector du = Eigen::PartialPivLU<GenMatrix>(at.K).solve(at.Q);
+            if (symmetricPartPositiveDefinite(at.K)) {
+                const GenVector du = luSolve(at.K, at.Q);
                 for (double t = 1; t > 1e-4 && du.allFinite(); t *= 0.5) {
                     const Pose p = loads_.displaced(pose, t * du);
                     loads_.at(p, M, trial_at, true);
@@ -146,7 +183,7 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
             for (; mu < 1e12; mu *= 10) {
                 GenMatrix A = at.K;
                 A.diagonal() += mu * D;
-                const GenVector du = Eigen::PartialPivLU<GenMatrix>(A).solve(at.Q);
+                const GenVector du = luSolve(A, at.Q);
                 if (!du.allFinite()) continue;
                 const Pose p = loads_.displaced(pose, du);
                 loads_.at(p, M, trial_at, true);
@@ -227,16 +264,24 @@ void StaticsSolver::finish(Equilibrium& e, double M) const {
         e.solved = false;
         e.reason = FailureReason::NonFinite;
         e.min_eigenvalue = e.max_eigenvalue = 0;
+        e.well_conditioned = false;
         return;
     }
-    const Eigen::Vector2d range = eigenvalueRange(0.5 * (at.K + at.K.transpose()));
-    e.min_eigenvalue = range[0];
-    e.max_eigenvalue = range[1];
+    const GenMatrix S = 0.5 * (at.K + at.K.transpose());
+    if (eigenvalues_ == EigenvalueReport::WhenUndecided && certainlyWellConditioned(S)) {
+        e.min_eigenvalue = e.max_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+        e.well_conditioned = true;
+    } else {
+        const Eigen::Vector2d range = eigenvalueRange(S);
+        e.min_eigenvalue = range[0];
+        e.max_eigenvalue = range[1];
+        e.well_conditioned = e.min_eigenvalue > kNearSingular * std::abs(e.max_eigenvalue);
+    }
     if (e.solved && e.residual >= settings_.tolerance) {
         e.solved = false;
         e.reason = FailureReason::NoConvergence;
     }
-    if (e.solved && e.min_eigenvalue < -kNearSingular * std::abs(e.max_eigenvalue)) {
+    if (e.solved && !e.well_conditioned && e.min_eigenvalue < -kNearSingular * std::abs(e.max_eigenvalue)) {
         e.solved = false;
         e.reason = FailureReason::Unstable;
     }
@@ -247,10 +292,6 @@ void StaticsSolver::finish(Equilibrium& e, double M) const {
         if (!any_contact && system_.forces().elements().size() > static_cast<size_t>(system_.forces().ligamentCount()))
             e.reason = FailureReason::Dislocation;
     }
-}
-
-bool StaticsSolver::wellConditioned(const Equilibrium& e) const {
-    return e.min_eigenvalue > kNearSingular * std::abs(e.max_eigenvalue);
 }
 
 Equilibrium StaticsSolver::solve(const Pose& start, double M) {
@@ -265,7 +306,7 @@ Equilibrium StaticsSolver::solve(const Pose& start, double M) {
         iterations += e.iterations;
         dislocated = dislocated || e.reason == FailureReason::Dislocation;
     }
-    if (!e.solved || !wellConditioned(e)) {
+    if (!e.solved || !e.well_conditioned) {
         // Confirming a solved but near-singular point needs few iterations; where Ipopt
         // cannot improve on it, its full budget would only be spent to land on it again.
         Equilibrium i =

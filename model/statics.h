@@ -40,15 +40,22 @@ struct Equilibrium {
     double residual = 0;                 // Σ|Q_i| [N + N·mm]
     int iterations = 0;                  // over every path tried
     SolverPath path = SolverPath::None;  // the path that solved it, or the last one tried
-    double min_eigenvalue = 0;           // of the stiffness's symmetric part [mixed units]
-    double max_eigenvalue = 0;
+    double min_eigenvalue = 0;           // of the stiffness's symmetric part [mixed units];
+    double max_eigenvalue = 0;           //   NaN where EigenvalueReport::WhenUndecided left them out
+    bool well_conditioned = false;       // min_eigenvalue > kNearSingular × |max_eigenvalue|
     FailureReason reason = FailureReason::None;
     std::string detail;
 };
 
+// Whether each equilibrium's stiffness eigenvalues are computed (for reporting them), or
+// only where a Cholesky factorisation cannot settle the stability and conditioning
+// decisions alone (the study's case: the same decisions, without the eigen solver).
+enum class EigenvalueReport { Always, WhenUndecided };
+
 class StaticsSolver {
 public:
-    StaticsSolver(AnkleSystem& system, const SolverSettings& settings);
+    StaticsSolver(AnkleSystem& system, const SolverSettings& settings,
+                  EigenvalueReport eigenvalues = EigenvalueReport::Always);
 
     // The equilibrium nearest `start` at sweep moment M [N·m], by every path needed.
     // The system's state is left as it was, except where the Assembler path worked on it;
@@ -76,11 +83,11 @@ public:
 
 private:
     void finish(Equilibrium& e, double sweep_moment_Nm) const;  // residual, eigenvalues, reason
-    bool wellConditioned(const Equilibrium& e) const;
 
     AnkleSystem& system_;
     GeneralizedLoads loads_;
     SolverSettings settings_;
+    EigenvalueReport eigenvalues_;
     // Evaluations kept for reuse, keyed by the forces' generation, the moment and the
     // pose's bits (so a reused one is the evaluation itself): [0] where newton() last
     // ended, which finish() and the next load step's predictor evaluate again; [1] the

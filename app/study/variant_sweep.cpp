@@ -24,7 +24,7 @@ void count(SolverStats& s, const Equilibrium& e) {
 }  // namespace
 
 VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model) {
-    const SweepResult sweep = solveSweep(system, model.load, model.solver);
+    const SweepResult sweep = solveSweep(system, model.load, model.solver, EigenvalueReport::WhenUndecided);
     VariantOutcome out;
     out.rest = sweep.rest.pose;
     out.zone.exists = sweep.zone.exists;

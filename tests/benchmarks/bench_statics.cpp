@@ -23,6 +23,17 @@ BENCHMARK(BM_EquilibriumFromPreviousStep)->Unit(benchmark::kMicrosecond);
 void BM_WholeCurve(benchmark::State& state) { ankle::bench::wholeCurve(state, referenceModel()); }
 BENCHMARK(BM_WholeCurve)->Unit(benchmark::kMicrosecond);
 
+// The same as the study solves them: eigenvalues only where a Cholesky test cannot decide.
+void BM_EquilibriumFromPreviousStepStudy(benchmark::State& state) {
+    ankle::bench::equilibriumFromPreviousStep(state, referenceModel(), ankle::EigenvalueReport::WhenUndecided);
+}
+BENCHMARK(BM_EquilibriumFromPreviousStepStudy)->Unit(benchmark::kMicrosecond);
+
+void BM_WholeCurveStudy(benchmark::State& state) {
+    ankle::bench::wholeCurve(state, referenceModel(), ankle::EigenvalueReport::WhenUndecided);
+}
+BENCHMARK(BM_WholeCurveStudy)->Unit(benchmark::kMicrosecond);
+
 void BM_BuildSystem(benchmark::State& state) {
     const ankle::ModelDescription& model = referenceModel();
     for (auto _ : state) {

@@ -20,6 +20,12 @@ const ankle::ModelDescription& ankle3d() {
 void BM_WholeCurve3D(benchmark::State& state) { ankle::bench::wholeCurve(state, ankle3d()); }
 BENCHMARK(BM_WholeCurve3D)->Unit(benchmark::kMicrosecond);
 
+// As the study solves (eigenvalues only where a Cholesky test cannot decide).
+void BM_WholeCurve3DStudy(benchmark::State& state) {
+    ankle::bench::wholeCurve(state, ankle3d(), ankle::EigenvalueReport::WhenUndecided);
+}
+BENCHMARK(BM_WholeCurve3DStudy)->Unit(benchmark::kMicrosecond);
+
 void BM_EquilibriumFromPreviousStep3D(benchmark::State& state) {
     ankle::bench::equilibriumFromPreviousStep(state, ankle3d());
 }

@@ -9,10 +9,13 @@
 
 namespace ankle::bench {
 
-// One equilibrium at 5 N·m from the solution at 4.8 N·m: a continuation step.
-inline void equilibriumFromPreviousStep(benchmark::State& state, const ModelDescription& model) {
+// One equilibrium at 5 N·m from the solution at 4.8 N·m: a continuation step. With
+// EigenvalueReport::WhenUndecided as the study solves (it keeps no eigenvalue); Always
+// as `ankle solve` and Python's Model.solve() do.
+inline void equilibriumFromPreviousStep(benchmark::State& state, const ModelDescription& model,
+                                        EigenvalueReport eigenvalues = EigenvalueReport::Always) {
     AnkleSystem system(model);
-    StaticsSolver solver(system, model.solver);
+    StaticsSolver solver(system, model.solver, eigenvalues);
     const Equilibrium previous = solver.solve(Pose{}, 4.8);
     for (auto _ : state) {
         const Equilibrium e = solver.solve(previous.pose, 5.0);
@@ -21,12 +24,13 @@ inline void equilibriumFromPreviousStep(benchmark::State& state, const ModelDesc
 }
 
 // The rest location and the whole load sweep.
-inline void wholeCurve(benchmark::State& state, const ModelDescription& model) {
+inline void wholeCurve(benchmark::State& state, const ModelDescription& model,
+                       EigenvalueReport eigenvalues = EigenvalueReport::Always) {
     AnkleSystem system(model);
     int solves = 0;
     bool complete = true;
     for (auto _ : state) {
-        const SweepResult sweep = solveSweep(system, model.load, model.solver);
+        const SweepResult sweep = solveSweep(system, model.load, model.solver, eigenvalues);
         solves = sweep.solves();
         complete = complete && sweep.complete();
         benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
