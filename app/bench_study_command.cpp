@@ -1,7 +1,6 @@
 // `ankle bench-study`: how fast the study runs, and where its time goes. Runs the
 // candidates as `ankle study` does, then writes the records, summary, report and figures
 // into a scratch directory (or --out), to time the whole job end to end.
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -57,9 +56,10 @@ int runBench(const BenchArgs& a) {
         }
         records.push_back(std::move(r));
     };
-    const auto start = std::chrono::steady_clock::now();
+    const PhaseClock compute_clock;
     const EvaluatorTimings t = evaluateInOrder(study, plan, threads, callbacks);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const PhaseTime compute_time = compute_clock.elapsed();
+    const double wall_s = compute_time.wall_s;
 
     // The files `ankle study` writes, from the same records.
     std::string dir = a.out;
@@ -87,7 +87,8 @@ int runBench(const BenchArgs& a) {
     std::printf("study: %s (%s)\n", study.name.c_str(), study.source_file.c_str());
     std::printf("%d candidates, %d accepted, %d threads, malloc %s\n", n, accepted, threads,
                 a.default_malloc ? "defaults" : "tuned (keepHeapBetweenSolves)");
-    std::printf("wall time            %8.2f s\n", wall_s);
+    std::printf("wall time            %8.2f s   (cpu %.2f s: on a shared machine, wall time is not this program's)\n",
+                wall_s, compute_time.cpu_s);
     std::printf("candidates/s         %8.1f\n", n / wall_s);
     std::printf("equilibrium solves/s %8.0f   (%lld solves, %d sweeps)\n", solves / wall_s, solves, t.variants_solved);
     std::printf(

@@ -16,20 +16,4 @@ HertzLaw HertzLaw::sphereSphere(bool ball_in_socket, double r1, double r2, doubl
     return law;
 }
 
-double HertzLaw::penetration(double d) const { return ball_in_socket ? d - gap_mm : gap_mm - d; }
-
-LawValue HertzLaw::at(double d) const {
-    const double delta = penetration(d);
-    if (!(delta > 0)) return {};
-    const double root = std::sqrt(delta);
-    const double force = modulus_N_sqrtmm * delta * root;
-    const double dforce_ddelta = 1.5 * modulus_N_sqrtmm * root;
-    LawValue v;
-    // A socket pulls the ball's centre back; two convex spheres push apart.
-    v.tension_N = ball_in_socket ? force : -force;
-    v.stiffness_N_mm = dforce_ddelta;  // dT/dd has the same sign in both cases
-    v.energy_Nmm = 0.4 * force * delta;
-    return v;
-}
-
 }  // namespace ankle

@@ -3,6 +3,8 @@
 // pulls them together), its derivative, and the stored energy.
 #pragma once
 
+#include <cmath>
+
 #include "description/laws/law_value.h"
 
 namespace ankle {
@@ -18,8 +20,24 @@ struct HertzLaw {
 
     static HertzLaw sphereSphere(bool ball_in_socket, double r_first_mm, double r_second_mm, double E1_MPa, double nu1,
                                  double E2_MPa, double nu2);
-    double penetration(double distance_mm) const;
-    LawValue at(double distance_mm) const;
+    double penetration(double distance_mm) const;  // inline: on the statics' hot path
+    LawValue at(double distance_mm) const;         // inline: on the statics' hot path
 };
+
+inline LawValue HertzLaw::at(double d) const {
+    const double delta = penetration(d);
+    if (!(delta > 0)) return {};
+    const double root = std::sqrt(delta);
+    const double force = modulus_N_sqrtmm * delta * root;
+    const double dforce_ddelta = 1.5 * modulus_N_sqrtmm * root;
+    LawValue v;
+    // A socket pulls the ball's centre back; two convex spheres push apart.
+    v.tension_N = ball_in_socket ? force : -force;
+    v.stiffness_N_mm = dforce_ddelta;  // dT/dd has the same sign in both cases
+    v.energy_Nmm = 0.4 * force * delta;
+    return v;
+}
+
+inline double HertzLaw::penetration(double d) const { return ball_in_socket ? d - gap_mm : gap_mm - d; }
 
 }  // namespace ankle

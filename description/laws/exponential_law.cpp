@@ -14,14 +14,4 @@ const KindSpec& ExponentialLaw::spec() {
     return s;
 }
 
-LawValue ExponentialLaw::at(double l, double slack_mm) const {
-    if (!(l > slack_mm)) return {};
-    const double e = std::exp(B * (l - slack_mm) / slack_mm);
-    LawValue v;
-    v.tension_N = A_N * (e - 1);
-    v.stiffness_N_mm = A_N * B / slack_mm * e;
-    v.energy_Nmm = A_N * (slack_mm / B * (e - 1) - (l - slack_mm));
-    return v;
-}
-
 }  // namespace ankle
