@@ -16,6 +16,7 @@
 #include "app/study/candidate_record_json.h"
 #include "app/study/parallel_evaluation.h"
 #include "app/study/study_runner.h"
+#include "model/ipopt_statics.h"
 #include "xml/study_reader.h"
 
 namespace ankle {
@@ -97,6 +98,9 @@ int runBench(const BenchArgs& a) {
         t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
     std::printf("neutral zones: %d variants, bounded in %.3f s (%.1f %% of the sweeps' thread time)\n", t.zones,
                 t.zone_s, 100.0 * t.zone_s / std::max(1e-12, t.reference_s + t.approaches_s));
+    const IpoptLockTimes ipopt = ipoptLockTimes();
+    std::printf("Ipopt: %lld solves, %.3f s inside the MUMPS lock, %.3f s waiting for it (over all threads)\n",
+                ipopt.solves, ipopt.held_s, ipopt.waited_s);
     std::printf("points solved by: newton %d, assembler %d, ipopt %d; sweeps with halved steps %d\n", paths.newton,
                 paths.assembler, paths.ipopt, halved_sweeps);
     const double typical_ms =

@@ -3,6 +3,8 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <atomic>
+#include <chrono>
 #include <mutex>
 
 #include "model/anchored_load.h"
@@ -140,7 +142,22 @@ private:
     GenMatrix hessian_;
 };
 
+// The lock's bookkeeping, in nanoseconds (atomics: read while other threads solve).
+std::atomic<long long> lock_solves{0}, lock_held_ns{0}, lock_waited_ns{0};
+
+long long nanosecondsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
+}
+
 }  // namespace
+
+IpoptLockTimes ipoptLockTimes() {
+    IpoptLockTimes t;
+    t.solves = lock_solves.load();
+    t.held_s = 1e-9 * static_cast<double>(lock_held_ns.load());
+    t.waited_s = 1e-9 * static_cast<double>(lock_waited_ns.load());
+    return t;
+}
 
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
@@ -168,8 +185,13 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
         // Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state:
         // two threads inside it at once abort the program. Ipopt is the rare path.
         static std::mutex mumps;
+        const auto asked = std::chrono::steady_clock::now();
         const std::lock_guard<std::mutex> lock(mumps);
+        const auto got = std::chrono::steady_clock::now();
         status = app->OptimizeTNLP(nlp);
+        lock_waited_ns += nanosecondsBetween(asked, got);
+        lock_held_ns += nanosecondsBetween(got, std::chrono::steady_clock::now());
+        ++lock_solves;
     }
     out.pose = nlp->final_pose;
     out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;

@@ -23,4 +23,13 @@ struct IpoptOutcome {
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance);
 
+// Over the process so far: Ipopt solves, and the seconds their threads spent inside and
+// waiting for the lock that serialises MUMPS (what the lock costs a multi-threaded study).
+struct IpoptLockTimes {
+    long long solves = 0;
+    double held_s = 0;
+    double waited_s = 0;
+};
+IpoptLockTimes ipoptLockTimes();
+
 }  // namespace ankle
