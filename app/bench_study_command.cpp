@@ -26,6 +26,7 @@
 #include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"
 #include "app/study/study_summary.h"
+#include "model/ipopt_statics.h"
 #include "xml/study_reader.h"
 
 namespace ankle {
@@ -155,9 +156,10 @@ int runBench(const BenchArgs& a) {
         }
         records.push_back(std::move(r));
     };
-    const auto start = std::chrono::steady_clock::now();
+    const PhaseClock compute_clock;
     const EvaluatorTimings t = evaluateInOrder(study, plan, threads, callbacks);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const PhaseTime compute_time = compute_clock.elapsed();
+    const double wall_s = compute_time.wall_s;
 
     // The files `ankle study` writes, from the same records.
     std::string dir = a.out;
@@ -184,7 +186,8 @@ int runBench(const BenchArgs& a) {
     std::printf("study: %s (%s)\n", study.name.c_str(), study.source_file.c_str());
     std::printf("%d candidates, %d accepted, %d threads, malloc %s\n", n, accepted, threads,
                 a.default_malloc ? "defaults" : "tuned (keepHeapBetweenSolves)");
-    std::printf("wall time            %8.2f s\n", wall_s);
+    std::printf("wall time            %8.2f s   (cpu %.2f s: on a shared machine, wall time is not this program's)\n",
+                wall_s, compute_time.cpu_s);
     std::printf("candidates/s         %8.1f\n", n / wall_s);
     std::printf("equilibrium solves/s %8.0f   (%lld solves, %d sweeps)\n", solves / wall_s, solves, t.variants_solved);
     std::printf(
@@ -193,6 +196,9 @@ int runBench(const BenchArgs& a) {
         t.generate_s, t.setup_s, t.systems_built, t.reference_s, t.approaches_s);
     std::printf("neutral zones: %d variants, bounded in %.3f s (%.1f %% of the sweeps' thread time)\n", t.zones,
                 t.zone_s, 100.0 * t.zone_s / std::max(1e-12, t.reference_s + t.approaches_s));
+    const IpoptLockTimes ipopt = ipoptLockTimes();
+    std::printf("Ipopt: %lld solves, %.3f s inside the MUMPS lock, %.3f s waiting for it (over all threads)\n",
+                ipopt.solves, ipopt.held_s, ipopt.waited_s);
     std::printf("points solved by: newton %d, assembler %d, ipopt %d; sweeps with halved steps %d\n", paths.newton,
                 paths.assembler, paths.ipopt, halved_sweeps);
     const double typical_ms =
