@@ -76,6 +76,9 @@ int runBench(const BenchArgs& a) {
         out.close();
     }
     const PhaseTime records_time = records_clock.elapsed();
+    // What --records full would have written, for comparison.
+    double full_bytes = 0;
+    for (const CandidateRecord& r : records) full_bytes += recordJsonLine(study, r, RecordDetail::Full).size() + 1.0;
     const PhaseClock outputs_clock;
     writeStudyOutputs(study, records, dir, true);
     const PhaseTime outputs_time = outputs_clock.elapsed();
@@ -106,8 +109,8 @@ int runBench(const BenchArgs& a) {
         1e3 * EvaluatorTimings::kSlowCandidate_s, t.slow_candidates, t.candidates,
         100.0 * t.slow_candidates / std::max(1, t.candidates), 100.0 * t.slow_s / std::max(1e-12, t.total_s),
         typical_ms);
-    std::printf("records written      %8.2f s wall, %.2f s cpu   (%.0f bytes per candidate)\n", records_time.wall_s,
-                records_time.cpu_s, record_bytes / std::max(1, n));
+    std::printf("records written      %8.2f s wall, %.2f s cpu   (%.0f bytes per candidate; --records full: %.0f)\n",
+                records_time.wall_s, records_time.cpu_s, record_bytes / std::max(1, n), full_bytes / std::max(1, n));
     std::printf("summary+report+figs  %8.2f s wall, %.2f s cpu (gnuplot included)%s%s\n", outputs_time.wall_s,
                 outputs_time.cpu_s, a.out.empty() ? "" : " -> ", a.out.c_str());
     std::printf("end to end           %8.2f s wall, %.2f s cpu   (command start to report written)\n",

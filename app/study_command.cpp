@@ -24,6 +24,7 @@ struct StudyArgs {
     int threads = 0;    // 0: all cores
     std::string shard;  // empty: the whole study, or with --resume the share in DIR
     bool resume = false;
+    std::string records;  // empty: compact, or with --resume what DIR holds
     bool quiet = false;
     double precision_deg = 0;  // > 0: sample to this precision (--precision)
     int max_models = kPrecisionDefaultMax;
@@ -48,7 +49,9 @@ int runStudyCommand(const StudyArgs& a) {
         old = readManifest(manifest_path);
         if (a.models == 0) options.models = old.models;
         if (a.shard.empty()) options.shard = old.shard;
+        options.records = old.records;
     }
+    if (!a.records.empty()) options.records = parseRecordDetail(a.records);
     const StudyDescription study = !a.study.empty() ? readStudyFile(a.study)
                                    : resuming       ? studyFromManifest(old)
                                                     : readDefaultStudy();
@@ -62,7 +65,7 @@ int runStudyCommand(const StudyArgs& a) {
         StudyDescription grown = study;
         const PrecisionTarget target{a.precision_deg, a.max_models};
         const PrecisionResult p = sampleToPrecision(grown, target, options.threads, !a.quiet);
-        writePrecisionStudy(grown, p, target, a.out);
+        writePrecisionStudy(grown, p, target, a.out, options.records);
         for (std::size_t r = 0; r < p.runs.size(); ++r)
             std::printf("run %s: %d candidates, %s (widest half-width %.4f deg; %s vs %s %s)\n",
                         grown.runs[r].id.c_str(), p.runs[r].candidates,
@@ -124,6 +127,10 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
     cmd->add_option("--shard", a->shard, "Run only share K of N (candidates whose ordinal % N == K), as K/N")
         ->check(shard_format);
     cmd->add_flag("--resume", a->resume, "Continue the study in --out from its records");
+    cmd->add_option("--records", a->records,
+                    "What candidates.jsonl keeps of each candidate: compact (the default: what the summary, report "
+                    "and --resume need) or full (every approach's curve, slack lengths, rest and solver statistics)")
+        ->check(CLI::IsMember({"compact", "full"}));
     cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     const CLI::Validator positive(
         [](std::string& text) { return std::stod(text) > 0 ? std::string() : "must be > 0 degrees, not " + text; },

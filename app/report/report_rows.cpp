@@ -1,5 +1,7 @@
 #include "app/report/report_rows.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -108,6 +110,20 @@ std::vector<const CandidateRecord*> sortedRecords(const std::vector<CandidateRec
         return a->run != b->run ? a->run < b->run : a->index < b->index;
     });
     return sorted;
+}
+
+std::vector<std::vector<double>> runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
+                                           int run, std::size_t approaches) {
+    if (row.summary && row.summary->accepted_errors.size() == approaches &&
+        (approaches == 0 || static_cast<int>(row.summary->accepted_errors[0].size()) == row.summary->accepted))
+        return row.summary->accepted_errors;
+    std::vector<std::vector<double>> out(approaches);
+    for (const CandidateRecord* rec : acceptedOf(sorted, {run})) {
+        if (rec->error_deg.empty()) continue;
+        for (std::size_t k = 0; k < approaches; ++k)
+            out[k].push_back(k < rec->error_deg.size() ? rec->error_deg[k] : std::numeric_limits<double>::quiet_NaN());
+    }
+    return out;
 }
 
 std::vector<double> momentsFor(const Load& load, const StudySummary& summary, std::size_t n) {

@@ -50,6 +50,13 @@ std::vector<const CandidateRecord*> sortedRecords(const std::vector<CandidateRec
 std::vector<const CandidateRecord*> acceptedOf(const std::vector<const CandidateRecord*>& sorted,
                                                const std::vector<int>& runs);
 
+// errors[k][i]: approach k's error on run `run`'s i-th accepted model, in candidate order:
+// the summary's, which has every accepted candidate (the records given to the report may
+// be a sample of them), or, for a summary without them, the records' (NaN where a record
+// has fewer than `approaches`).
+std::vector<std::vector<double>> runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
+                                           int run, std::size_t approaches);
+
 // The sweep moments [N·m] of n load steps.
 std::vector<double> momentsFor(const Load& load, const StudySummary& summary, std::size_t n);
 

@@ -360,18 +360,12 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
         for (int k = 0; k < k_count; ++k) s << "set linetype " << k + 1 << " lc rgb '" << colour(k) << "'\n";
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const RunRow& row = rows[r];
-            const std::vector<const CandidateRecord*> models = acceptedOf(sorted, {static_cast<int>(r)});
             s << "set title "
-              << gnuplotQuote(row.label() + ": " + row.params() + " (" + std::to_string(models.size()) + " models)")
+              << gnuplotQuote(row.label() + ": " + row.params() + " (" + std::to_string(row.accepted) + " models)")
               << "\n";
-            std::vector<std::vector<double>> errors(k_count);
-            int with_errors = 0;
-            for (const CandidateRecord* rec : models) {
-                if (rec->error_deg.empty()) continue;
-                for (int k = 0; k < k_count; ++k)
-                    errors[k].push_back(k < static_cast<int>(rec->error_deg.size()) ? rec->error_deg[k] : NAN);
-                ++with_errors;
-            }
+            const std::vector<std::vector<double>> errors =
+                runErrors(row, sorted, static_cast<int>(r), static_cast<std::size_t>(k_count));
+            const std::size_t with_errors = k_count > 0 ? errors[0].size() : 0;
             if (with_errors == 0) {
                 s << "set label 1 'no accepted models' at graph 0.5,0.5 center\nset yrange [0:1]\nset key off\n"
                      "plot NaN notitle\nunset label 1\nset yrange [0:*]\nset key on\n";

@@ -16,40 +16,38 @@
 
 namespace ankle {
 
+CandidateReader::CandidateReader(const std::string& path, const StudyDescription& study) : path_(path), study_(study) {
+    in_.open(path, std::ios::binary);
+    if (!in_ && std::filesystem::exists(path))
+        throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+}
+
+bool CandidateReader::next(StoredRecord& out) {
+    if (!in_.is_open() || truncated_tail_) return false;
+    if (!std::getline(in_, out.line)) {
+        if (in_.bad()) throw std::runtime_error(path_ + ": cannot read: " + std::strerror(errno));
+        return false;
+    }
+    ++line_number_;
+    if (in_.eof()) {  // cut short mid-line: recomputed
+        truncated_tail_ = true;
+        return false;
+    }
+    try {
+        out.record = recordFromJson(study_, parseJson(out.line));
+    } catch (const JsonError& e) {
+        throw std::runtime_error(path_ + ":" + std::to_string(line_number_) +
+                                 ": not a record of this study: " + e.what());
+    }
+    return true;
+}
+
 CandidateFileContents readCandidateFile(const std::string& path, const StudyDescription& study) {
     CandidateFileContents out;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        if (!std::filesystem::exists(path)) return out;
-        throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-    }
-    // Read whole, in one copy: a cluster-sized study's file is hundreds of MB.
-    std::string text;
-    in.seekg(0, std::ios::end);
-    text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
-    in.seekg(0, std::ios::beg);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    size_t start = 0;
-    int line_number = 0;
-    while (start < text.size()) {
-        const size_t end = text.find('\n', start);
-        ++line_number;
-        if (end == std::string::npos) {
-            out.truncated_tail = true;  // cut short mid-line: recomputed
-            break;
-        }
-        StoredRecord stored;
-        stored.line.assign(text, start, end - start);
-        try {
-            stored.record = recordFromJson(study, parseJson(stored.line));
-        } catch (const JsonError& e) {
-            throw std::runtime_error(path + ":" + std::to_string(line_number) +
-                                     ": not a record of this study: " + e.what());
-        }
-        out.records.push_back(std::move(stored));
-        start = end + 1;
-    }
+    CandidateReader reader(path, study);
+    StoredRecord stored;
+    while (reader.next(stored)) out.records.push_back(std::move(stored));
+    out.truncated_tail = reader.truncatedTail();
     return out;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,27 @@ struct CandidateFileContents {
     bool truncated_tail = false;        // an unterminated last line was found (and ignored)
 };
 
-// Reads the records of `path`; a missing file reads as empty. An unterminated last line
+// Reads candidates.jsonl one line at a time, so that memory does not grow with the file.
+// A missing file reads as empty; an unterminated last line (a write cut short by a crash)
+// ends the records, with truncatedTail() set; any other line that is not a record of
+// `study` throws std::runtime_error("PATH:LINE: ...").
+class CandidateReader {
+public:
+    CandidateReader(const std::string& path, const StudyDescription& study);
+    // The next record, or false at the end.
+    bool next(StoredRecord& out);
+    bool truncatedTail() const { return truncated_tail_; }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    const StudyDescription& study_;
+    std::ifstream in_;
+    int line_number_ = 0;
+    bool truncated_tail_ = false;
+};
+
+// Reads the records of `path` whole (CandidateReader's rules); a missing file reads as empty. An unterminated last line
 // (a write cut short by a crash) is ignored; any other line that is not a record of
 // `study` throws std::runtime_error("PATH:LINE: ...").
 CandidateFileContents readCandidateFile(const std::string& path, const StudyDescription& study);

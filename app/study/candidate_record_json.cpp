@@ -1,5 +1,9 @@
 #include "app/study/candidate_record_json.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
 #include "app/common/json_writer.h"
 #include "description/joint_types.h"
 #include "description/ligament_laws.h"
@@ -101,6 +105,14 @@ void writeZone(JsonWriter& w, const ZoneBounds& z, bool free_joint) {
     w.endObject();
 }
 
+// Whether a zone is more than its rest point, as readZone() decides it: a compact record
+// writes only those (a unique rest is its own zone, and the summary counts only real ones).
+bool hasZone(const ZoneBounds& z) {
+    for (size_t k = 0; k < z.lo.size() && k < z.hi.size(); ++k)
+        if (z.hi[k] > z.lo[k]) return true;
+    return false;
+}
+
 ZoneBounds readZone(const JsonValue* v, bool free_joint) {
     ZoneBounds z;
     if (!v || v->isNull()) return z;
@@ -143,14 +155,25 @@ void checkSize(size_t got, size_t expected, const char* what) {
 
 }  // namespace
 
-std::string recordJsonLine(const StudyDescription& study, const CandidateRecord& r) {
+const char* recordDetailName(RecordDetail detail) { return detail == RecordDetail::Full ? "full" : "compact"; }
+
+RecordDetail parseRecordDetail(const std::string& name) {
+    if (name == "compact") return RecordDetail::Compact;
+    if (name == "full") return RecordDetail::Full;
+    throw std::invalid_argument("records '" + name + "': expected compact or full");
+}
+
+std::string recordJsonLine(const StudyDescription& study, const CandidateRecord& r, RecordDetail detail) {
+    const bool full = detail == RecordDetail::Full;
     JsonWriter w(false);
     w.beginObject();
     w.field("run", r.run).field("run_id", study.runs.at(r.run).id).field("index", r.index);
     w.field("accepted", r.accepted);
-    writeOptionalString(w, "reject_reason", r.reject_reason);
-    writeOptionalString(w, "failed_variant", r.failed_variant);
-    writeOptionalString(w, "reject_detail", r.reject_detail);
+    if (full || !r.accepted) {
+        writeOptionalString(w, "reject_reason", r.reject_reason);
+        writeOptionalString(w, "failed_variant", r.failed_variant);
+        writeOptionalString(w, "reject_detail", r.reject_detail);
+    }
 
     // The perturbed parameters, with the reference slack lengths of Eq. (2).
     w.key("ligaments").beginArray();
@@ -188,8 +211,10 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.null();
     }
     const bool free_joint = study.base.joint.type == JointType::Free;
-    w.key("neutral_zone");
-    writeZone(w, r.reference_zone, free_joint);
+    if (full || hasZone(r.reference_zone)) {
+        w.key("neutral_zone");
+        writeZone(w, r.reference_zone, free_joint);
+    }
     w.key("rest_length_mm");
     writeNumbers(w, r.rest_length_mm);
     w.key("prestrain");
@@ -201,34 +226,45 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.beginObject().field("solved", solved_reference);
         w.key("dtheta_deg");
         writeNumbers(w, r.reference.dtheta_deg);
-        w.key("stats");
-        writeStats(w, r.reference_stats);
+        if (full) {
+            w.key("stats");
+            writeStats(w, r.reference_stats);
+        }
         w.endObject();
     }
 
+    // The approaches are solved in order until one fails, so the first error_deg.size()
+    // are the solved ones.
     const std::vector<std::string> names = approachNames(study);
     w.key("approaches").beginArray();
-    size_t solved = 0;
     for (size_t k = 0; k < r.approaches.size(); ++k) {
-        const bool ok = !r.approaches[k].dtheta_deg.empty();
-        w.beginObject().field("name", names.at(k)).field("solved", ok);
-        w.key("slack_mm");
-        writeNumbers(w, r.approach_slack_mm.at(k));
-        w.key("dtheta_deg");
-        writeNumbers(w, r.approaches[k].dtheta_deg);
-        w.key("rest");
-        writeRest(w, k < r.approach_rest.size() ? r.approach_rest[k] : std::vector<double>{}, free_joint);
-        w.key("neutral_zone");
-        writeZone(w, k < r.approach_zone.size() ? r.approach_zone[k] : ZoneBounds{}, free_joint);
+        const bool ok = full ? !r.approaches[k].dtheta_deg.empty() : k < r.error_deg.size();
+        const size_t solved = std::min(k, r.error_deg.size());  // solved approaches before this one
+        w.beginObject().field("name", names.at(k));
+        if (full) {
+            w.field("solved", ok);
+            w.key("slack_mm");
+            writeNumbers(w, k < r.approach_slack_mm.size() ? r.approach_slack_mm[k] : std::vector<double>{});
+            w.key("dtheta_deg");
+            writeNumbers(w, r.approaches[k].dtheta_deg);
+            w.key("rest");
+            writeRest(w, k < r.approach_rest.size() ? r.approach_rest[k] : std::vector<double>{}, free_joint);
+        }
+        const ZoneBounds zone = k < r.approach_zone.size() ? r.approach_zone[k] : ZoneBounds{};
+        if (full || hasZone(zone)) {
+            w.key("neutral_zone");
+            writeZone(w, zone, free_joint);
+        }
         w.key("error_deg");
         if (ok) w.value(r.error_deg.at(solved));
         else w.null();
         w.key("error_range_deg");
         if (ok && solved < r.error_range_deg.size()) writeNumbers(w, r.error_range_deg[solved]);
         else w.null();
-        solved += ok;
-        w.key("stats");
-        writeStats(w, r.approach_stats.at(k));
+        if (full) {
+            w.key("stats");
+            writeStats(w, k < r.approach_stats.size() ? r.approach_stats[k] : SolverStats{});
+        }
         w.endObject();
     }
     w.endArray();
@@ -248,9 +284,11 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
                         " of the study");
     if (r.index < 0 || r.index >= run.candidates) throw JsonError("candidate index out of range");
     r.accepted = v.at("accepted").asBool();
-    r.reject_reason = optionalString(v.at("reject_reason"));
-    r.failed_variant = optionalString(v.at("failed_variant"));
-    r.reject_detail = optionalString(v.at("reject_detail"));
+    // A compact record has the reject fields only when rejected.
+    for (auto [key, field] :
+         {std::pair{"reject_reason", &r.reject_reason}, std::pair{"failed_variant", &r.failed_variant},
+          std::pair{"reject_detail", &r.reject_detail}})
+        if (const JsonValue* f = v.find(key)) *field = optionalString(*f);
 
     r.model = study.base;
     const std::vector<JsonValue>& ligaments = v.at("ligaments").asArray();
@@ -291,7 +329,7 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
     r.prestrain = v.at("prestrain").asNumbers();
     if (const JsonValue& ref = v.at("reference"); !ref.isNull()) {
         r.reference.dtheta_deg = ref.at("dtheta_deg").asNumbers();
-        r.reference_stats = readStats(ref.at("stats"));
+        if (const JsonValue* stats = ref.find("stats")) r.reference_stats = readStats(*stats);
     }
     const std::vector<JsonValue>& approaches = v.at("approaches").asArray();
     const std::vector<std::string> names = approachNames(study);
@@ -300,16 +338,18 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         const JsonValue& a = approaches[k];
         if (a.at("name").asString() != names[k])
             throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
-        r.approach_slack_mm.push_back(a.at("slack_mm").asNumbers());
-        r.approaches.push_back(Curve{a.at("dtheta_deg").asNumbers()});
+        // Absent from a compact record: the curve, slack lengths, rest location and stats.
+        if (const JsonValue* slack = a.find("slack_mm")) r.approach_slack_mm.push_back(slack->asNumbers());
+        const JsonValue* curve = a.find("dtheta_deg");
+        r.approaches.push_back(Curve{curve ? curve->asNumbers() : std::vector<double>{}});
         if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());
-        r.approach_rest.push_back(readRest(a.find("rest"), free_joint));
+        if (const JsonValue* rest = a.find("rest")) r.approach_rest.push_back(readRest(rest, free_joint));
         r.approach_zone.push_back(readZone(a.find("neutral_zone"), free_joint));
         if (const JsonValue* e = a.find("error_range_deg"); e && !e->isNull()) {
             r.error_range_deg.push_back(e->asNumbers());
             if (r.error_range_deg.back().size() != 2) throw JsonError("error_range_deg needs [min, max]");
         }
-        r.approach_stats.push_back(readStats(a.at("stats")));
+        if (const JsonValue* stats = a.find("stats")) r.approach_stats.push_back(readStats(*stats));
     }
     r.solves = v.at("solves").asInt();
     // What the summary relies on: an accepted record is complete.

@@ -89,14 +89,14 @@ PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget
 }
 
 void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
-                         const std::string& dir) {
+                         const std::string& dir, RecordDetail records) {
     makeDirectories(dir);
     const DirectoryLock lock(dir);
     removeFinalOutputs(dir);
     std::error_code ec;
     std::filesystem::remove(dir + "/" + study_files::kManifest, ec);
     std::ostringstream lines;
-    for (const CandidateRecord& c : result.records) lines << recordJsonLine(study, c) << '\n';
+    for (const CandidateRecord& c : result.records) lines << recordJsonLine(study, c, records) << '\n';
     writeFileAtomically(dir + "/" + study_files::kCandidates, lines.str());
     // What the rule did, beside the summary (which has every run's final count).
     JsonWriter w;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/candidate_record_json.h"
 #include "app/study/run_statistics.h"
 #include "app/study/study_types.h"
 
@@ -46,6 +47,6 @@ PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget
 // study.json is removed, since the counts come from the rule and not from the description,
 // so such a directory is not resumed).
 void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
-                         const std::string& dir);
+                         const std::string& dir, RecordDetail records = RecordDetail::Compact);
 
 }  // namespace ankle

@@ -105,17 +105,16 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
     return out;
 }
 
-void addPairedStatistics(const StudyDescription& study, const std::vector<const CandidateRecord*>& sorted,
-                         StudySummary& summary) {
+void addPairedStatistics(const StudyDescription& study, StudySummary& summary) {
     // The runs on threads of their own: each run's numbers depend only on its records and
     // seed, so the bytes do not depend on the threads.
     std::vector<std::future<RunStatistics>> pending;
     for (std::size_t r = 0; r < summary.runs.size(); ++r) {
         std::vector<std::string> names;
         for (const ApproachError& e : summary.runs[r].error_deg) names.push_back(e.approach);
-        pending.push_back(std::async(std::launch::async, [&sorted, names, r, seed = study.runs.at(r).seed] {
-            return pairedStatistics(names, acceptedErrors(sorted, static_cast<int>(r), names.size()),
-                                    bootstrapSeed(seed));
+        const std::vector<std::vector<double>>* errors = &summary.runs[r].accepted_errors;
+        pending.push_back(std::async(std::launch::async, [errors, names, seed = study.runs.at(r).seed] {
+            return pairedStatistics(names, *errors, bootstrapSeed(seed));
         }));
     }
     for (std::size_t r = 0; r < summary.runs.size(); ++r) {

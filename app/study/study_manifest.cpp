@@ -12,7 +12,8 @@ namespace ankle {
 namespace {
 
 constexpr const char* kFormat = "ankle study manifest";
-constexpr int kVersion = 1;
+// 2: candidates.jsonl may hold compact records ("records"); 1 had full records only.
+constexpr int kVersion = 2;
 
 StudyDescription rebuild(const std::string& study_xml, const std::string& study_file, const std::string& base_xml,
                          const std::string& base_name, int models) {
@@ -64,7 +65,8 @@ bool sameDescription(const StudyDescription& a, const StudyDescription& b) {
 
 }  // namespace
 
-StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads) {
+StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads,
+                           RecordDetail records) {
     // Merge and resume rebuild the study from the texts: they must describe this one.
     if (!sameDescription(studyFromTexts(study, models), study))
         throw std::invalid_argument("the study description differs from the texts it was read from (" +
@@ -77,6 +79,7 @@ StudyManifest makeManifest(const StudyDescription& study, int models, const Shar
     m.models = models;
     m.shard = shard;
     m.threads = threads;
+    m.records = records;
     m.planned = static_cast<int>(planCandidates(study, shard).size());
     for (const StudyRun& run : study.runs) m.seeds.push_back(run.seed);
     return m;
@@ -95,6 +98,7 @@ std::string manifestJson(const StudyManifest& m) {
     w.field("shard", m.shard.str());
     w.field("threads", m.threads);
     w.field("planned", m.planned);
+    w.field("records", recordDetailName(m.records));
     w.field("finished", m.finished);
     w.field("study_xml", m.study_xml);
     w.field("base_model_xml", m.base_model_xml);
@@ -111,8 +115,11 @@ StudyManifest readManifest(const std::string& path) {
     }
     try {
         const JsonValue v = parseJson(text);
-        if (v.at("format").asString() != kFormat || v.at("version").asInt() != kVersion)
-            throw JsonError("not a study manifest of this version");
+        if (v.at("format").asString() != kFormat) throw JsonError("not a study manifest");
+        const int version = v.at("version").asInt();
+        if (version < 1 || version > kVersion)
+            throw JsonError("a study manifest of version " + std::to_string(version) + "; this program reads 1 to " +
+                            std::to_string(kVersion));
         StudyManifest m;
         m.study_file = v.at("study_file").asString();
         m.base_model_name = v.at("base_model").asString();
@@ -123,6 +130,7 @@ StudyManifest readManifest(const std::string& path) {
             m.seeds.push_back(static_cast<std::uint64_t>(seed.asInt64()));
         m.planned = v.at("planned").asInt();
         m.finished = v.at("finished").asBool();
+        m.records = version >= 2 ? parseRecordDetail(v.at("records").asString()) : RecordDetail::Full;
         m.study_xml = v.at("study_xml").asString();
         m.base_model_xml = v.at("base_model_xml").asString();
         return m;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/candidate_record_json.h"
 #include "app/study/study_plan.h"
 #include "app/study/study_types.h"
 
@@ -25,12 +26,16 @@ struct StudyManifest {
     int planned = 0;                   // candidates in this directory's share
     std::vector<std::uint64_t> seeds;  // per run, for people reading the file
     bool finished = false;             // every planned record is in candidates.jsonl
+    // How much candidates.jsonl keeps of each record. A manifest of version 1 (before the
+    // compact records) reads as Full: its records are the full ones, byte for byte.
+    RecordDetail records = RecordDetail::Compact;
 };
 
 // `study` as read, with --models (`models` > 0) applied; throws std::invalid_argument if
 // it was changed otherwise after reading (its texts would rebuild another study on resume
 // or merge).
-StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads);
+StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads,
+                           RecordDetail records = RecordDetail::Compact);
 std::string manifestJson(const StudyManifest& manifest);
 // Throws std::runtime_error naming `path` if it is missing or not a manifest.
 StudyManifest readManifest(const std::string& path);
@@ -39,7 +44,7 @@ StudyManifest readManifest(const std::string& path);
 StudyDescription studyFromManifest(const StudyManifest& manifest);
 
 // Whether two manifests describe the same study with the same candidates (inputs and
-// --models); threads, shard and progress may differ.
+// --models); threads, shard, progress and the records' detail may differ.
 bool sameStudy(const StudyManifest& a, const StudyManifest& b);
 
 }  // namespace ankle

@@ -1,13 +1,19 @@
 #include "app/study/study_merge.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "app/common/output_files.h"
 #include "app/study/candidate_file.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"
+#include "app/study/study_summary.h"
 
 namespace ankle {
 namespace {
@@ -57,55 +63,83 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
         throw std::runtime_error("merge: shards missing: " + missing);
     }
 
+    for (size_t i = 0; i < dirs.size(); ++i)
+        if (manifests[i].records != first.records)
+            throw std::runtime_error("merge: " + dirs[i] + " holds " + recordDetailName(manifests[i].records) +
+                                     " records but " + dirs[0] + " " + recordDetailName(first.records) + " ones");
+
+    // The records are streamed: candidate o comes from shard o % N, whose file is in
+    // candidate order, so the merged file is written a line at a time and the summary made
+    // as it goes, in memory that does not grow with the study.
     const StudyDescription study = studyFromManifest(first);
     const std::vector<CandidateId> plan = planCandidates(study, Shard{});
-    std::vector<StoredRecord> by_ordinal(plan.size());
-    std::vector<bool> present(plan.size(), false);
-    for (size_t i = 0; i < dirs.size(); ++i) {
-        const Shard shard = manifests[i].shard;
-        const std::string path = join(dirs[i], study_files::kCandidates);
-        CandidateFileContents contents = readCandidateFile(path, study);
-        if (contents.truncated_tail) throw std::runtime_error(path + ": ends in an unfinished line");
-        int count = 0;
-        for (StoredRecord& s : contents.records) {
-            const int ordinal = ordinalOf(study, s.record.run, s.record.index);
-            if (!shard.owns(ordinal) || present[ordinal])
-                throw std::runtime_error(path + ": candidate " + std::to_string(s.record.index) + " of run '" +
-                                         study.runs[s.record.run].id + "' is " +
-                                         (present[ordinal] ? "duplicated" : "not in shard " + shard.str()));
-            present[ordinal] = true;
-            by_ordinal[ordinal] = std::move(s);
-            ++count;
-        }
-        if (count != manifests[i].planned)
-            throw std::runtime_error(path + ": " + std::to_string(count) + " records where shard " + shard.str() +
-                                     " has " + std::to_string(manifests[i].planned) + " candidates");
-    }
-
-    MergeResult result;
-    result.shards = n;
-    std::string text;
-    std::vector<CandidateRecord> records;
-    records.reserve(plan.size());
-    for (StoredRecord& s : by_ordinal) {
-        text += s.line;
-        text += '\n';
-        result.accepted += s.record.accepted;
-        records.push_back(std::move(s.record));
-    }
-    result.candidates = static_cast<int>(records.size());
+    std::vector<std::unique_ptr<CandidateReader>> readers(static_cast<size_t>(n));
+    std::vector<int> counts(static_cast<size_t>(n), 0);
+    for (const auto& [k, i] : by_shard)
+        readers[static_cast<size_t>(k)] =
+            std::make_unique<CandidateReader>(join(dirs[i], study_files::kCandidates), study);
+    auto fewer = [&](int k) {
+        const size_t i = by_shard.at(k);
+        return std::runtime_error(readers[static_cast<size_t>(k)]->path() + ": " +
+                                  std::to_string(counts[static_cast<size_t>(k)]) + " records where shard " +
+                                  manifests[i].shard.str() + " has " + std::to_string(manifests[i].planned) +
+                                  " candidates");
+    };
 
     makeDirectories(out_dir);
     const DirectoryLock lock(out_dir);
-    removeFinalOutputs(out_dir);
+    const std::string merged_path = join(out_dir, study_files::kCandidates);
+    const std::string tmp_path = merged_path + ".tmp." + std::to_string(::getpid());
+    MergeResult result;
+    result.shards = n;
+    SummaryAccumulator summary(study);
+    try {
+        CandidateAppender out(tmp_path, 0);
+        StoredRecord s;
+        for (const CandidateId& id : plan) {
+            const int k = id.ordinal % n;
+            CandidateReader& reader = *readers[static_cast<size_t>(k)];
+            const Shard shard = manifests[by_shard.at(k)].shard;
+            if (!reader.next(s)) {
+                if (reader.truncatedTail()) throw std::runtime_error(reader.path() + ": ends in an unfinished line");
+                throw fewer(k);
+            }
+            const int ordinal = ordinalOf(study, s.record.run, s.record.index);
+            if (ordinal != id.ordinal)
+                throw std::runtime_error(reader.path() + ": candidate " + std::to_string(s.record.index) + " of run '" +
+                                         study.runs[s.record.run].id + "' is " +
+                                         (!shard.owns(ordinal)   ? "not in shard " + shard.str()
+                                          : ordinal < id.ordinal ? std::string("duplicated or out of order")
+                                                                 : "out of order or another is missing"));
+            ++counts[static_cast<size_t>(k)];
+            out.append(s.line);
+            result.accepted += s.record.accepted;
+            summary.add(s.record);
+        }
+        for (int k = 0; k < n; ++k) {
+            CandidateReader& reader = *readers[static_cast<size_t>(k)];
+            if (reader.next(s))
+                throw std::runtime_error(reader.path() + ": holds more records than shard " +
+                                         manifests[by_shard.at(k)].shard.str() + " has candidates");
+            if (reader.truncatedTail()) throw std::runtime_error(reader.path() + ": ends in an unfinished line");
+        }
+        out.close();
+        removeFinalOutputs(out_dir);  // only now: a bad shard leaves out_dir as it was
+        if (::rename(tmp_path.c_str(), merged_path.c_str()) != 0)
+            throw std::runtime_error(merged_path + ": cannot rename into place: " + std::strerror(errno));
+    } catch (...) {
+        ::unlink(tmp_path.c_str());
+        throw;
+    }
+    result.candidates = static_cast<int>(plan.size());
+
     StudyManifest merged = first;
     merged.shard = Shard{};
     merged.threads = 0;
     merged.planned = static_cast<int>(plan.size());
     merged.finished = true;
-    writeFileAtomically(join(out_dir, study_files::kCandidates), text);
     writeFileAtomically(join(out_dir, study_files::kManifest), manifestJson(merged));
-    writeStudyOutputs(study, records, out_dir, report);
+    writeStudyOutputs(study, summary, out_dir, report);
     return result;
 }
 

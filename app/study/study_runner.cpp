@@ -1,5 +1,6 @@
 #include "app/study/study_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,16 +24,19 @@ namespace {
 
 std::string join(const std::string& dir, const char* file) { return dir + "/" + file; }
 
-// The records an earlier run left, checked against this run's study and share.
+// The records an earlier run left, checked against this run's study and share, read a line
+// at a time: the in-order prefix goes straight into the summary, and only the records
+// after a gap (an interrupted run's later ones) are held until they are rewritten.
 struct Resumed {
-    std::map<int, StoredRecord> by_ordinal;
-    int prefix = 0;              // plan[0, prefix) are the file's first records, in order
-    long long prefix_bytes = 0;  // their bytes in the file, kept as they are
+    std::map<int, StoredRecord> by_ordinal;  // the records after the prefix
+    int prefix = 0;                          // plan[0, prefix) are the file's first records, in order
+    long long prefix_bytes = 0;              // their bytes in the file, kept as they are
+    int prefix_accepted = 0;
     bool truncated_tail = false;
 };
 
 Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options, const StudyManifest& manifest,
-                   const std::vector<CandidateId>& plan) {
+                   const std::vector<CandidateId>& plan, SummaryAccumulator& summary) {
     Resumed out;
     const std::string manifest_path = join(options.out_dir, study_files::kManifest);
     if (!std::filesystem::exists(manifest_path)) return out;  // nothing to resume: start afresh
@@ -41,26 +45,35 @@ Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options
         throw std::runtime_error(options.out_dir + " holds another study or share (" + old.study_file + ", --models " +
                                  std::to_string(old.models) + ", --shard " + old.shard.str() +
                                  "); not resuming into it");
+    if (old.records != manifest.records)
+        throw std::runtime_error(options.out_dir + " holds " + recordDetailName(old.records) +
+                                 " records; resume it with --records " + recordDetailName(old.records));
     const std::string path = join(options.out_dir, study_files::kCandidates);
-    CandidateFileContents contents = readCandidateFile(path, study);
-    out.truncated_tail = contents.truncated_tail;
+    CandidateReader reader(path, study);
+    std::size_t total = 0;
+    for (const StudyRun& run : study.runs) total += static_cast<std::size_t>(run.candidates);
+    std::vector<bool> seen(total, false);
     bool in_order = true;
     long long bytes = 0;
-    for (StoredRecord& s : contents.records) {
+    for (StoredRecord s; reader.next(s);) {
         const int ordinal = ordinalOf(study, s.record.run, s.record.index);
         if (!options.shard.owns(ordinal))
             throw std::runtime_error(path + ": holds candidate " + std::to_string(s.record.index) + " of run '" +
                                      study.runs[s.record.run].id + "', which is not in shard " + options.shard.str());
         bytes += static_cast<long long>(s.line.size()) + 1;
-        if (in_order && out.prefix < static_cast<int>(plan.size()) && plan[out.prefix].ordinal == ordinal &&
-            !out.by_ordinal.count(ordinal)) {
+        if (seen[ordinal]) continue;  // a duplicate keeps its first copy
+        seen[ordinal] = true;
+        if (in_order && out.prefix < static_cast<int>(plan.size()) && plan[out.prefix].ordinal == ordinal) {
             ++out.prefix;
             out.prefix_bytes = bytes;
+            out.prefix_accepted += s.record.accepted;
+            summary.add(s.record);
         } else {
             in_order = false;
+            out.by_ordinal.emplace(ordinal, std::move(s));
         }
-        out.by_ordinal.emplace(ordinal, std::move(s));  // a duplicate keeps its first copy
     }
+    out.truncated_tail = reader.truncatedTail();
     return out;
 }
 
@@ -74,28 +87,43 @@ void removeFinalOutputs(const std::string& dir) {
     }
 }
 
-void writeStudyOutputs(const StudyDescription& study, const std::vector<CandidateRecord>& records,
-                       const std::string& dir, bool report) {
-    StudySummary summary = summarize(study, records);
+void writeStudyOutputs(const StudyDescription& study, SummaryAccumulator& records, const std::string& dir,
+                       bool report) {
+    StudySummary summary = records.finish();
     summary.base_response = baseModelResponse(study);
     summary.moments_Nm = loadMoments_Nm(study);
     writeFileAtomically(join(dir, study_files::kSummary), summaryJson(study, summary));
-    if (report) writeStudyReport(study, records, summary, dir);
+    if (report) writeStudyReport(study, records.takeReportRecords(), summary, dir);
+}
+
+void writeStudyOutputs(const StudyDescription& study, const std::vector<CandidateRecord>& records,
+                       const std::string& dir, bool report) {
+    std::vector<const CandidateRecord*> sorted;
+    for (const CandidateRecord& r : records) sorted.push_back(&r);
+    std::stable_sort(sorted.begin(), sorted.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
+        return a->run != b->run ? a->run < b->run : a->index < b->index;
+    });
+    SummaryAccumulator acc(study);
+    for (const CandidateRecord* r : sorted) acc.add(*r);
+    writeStudyOutputs(study, acc, dir, report);
 }
 
 StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     if (options.models > 0) overrideCandidateCount(study, options.models);
     const std::vector<CandidateId> plan = planCandidates(study, options.shard);
-    StudyManifest manifest = makeManifest(study, options.models, options.shard, options.threads);
+    StudyManifest manifest = makeManifest(study, options.models, options.shard, options.threads, options.records);
 
     makeDirectories(options.out_dir);
     const DirectoryLock lock(options.out_dir);
     const InterruptGuard interrupt_guard;
     removeFinalOutputs(options.out_dir);
+    // The summary is made as the records come, in plan order: nothing per candidate is held
+    // but its errors (SummaryAccumulator), so memory does not grow with the study.
+    SummaryAccumulator summary(study);
     Resumed resumed;
     const PhaseClock read_clock;
-    if (options.resume) resumed = resumeFrom(study, options, manifest, plan);
+    if (options.resume) resumed = resumeFrom(study, options, manifest, plan, summary);
     const PhaseTime read_time = read_clock.elapsed();
     if (resumed.truncated_tail && options.progress)
         std::fprintf(stderr, "resume: ignoring the unfinished last line of %s\n", study_files::kCandidates);
@@ -116,32 +144,31 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     const PhaseClock compute_clock;
     result.planned = static_cast<int>(plan.size());
     result.reused = static_cast<int>(plan.size() - todo.size());
-    std::vector<CandidateRecord> records;
-    records.reserve(plan.size());
-    for (size_t p = 0; p < static_cast<size_t>(resumed.prefix); ++p) {
-        records.push_back(resumed.by_ordinal.at(plan[p].ordinal).record);
-        result.accepted += records.back().accepted;
-    }
+    result.accepted = resumed.prefix_accepted;
+    int recorded = resumed.prefix;
 
     CandidateAppender out(join(options.out_dir, study_files::kCandidates), resumed.prefix_bytes);
     ProgressMeter progress(result.planned, result.reused, options.progress);
     size_t written = resumed.prefix;  // plan positions written so far
     auto writeEarlierUpTo = [&](size_t end) {
         for (; written < end; ++written) {
-            StoredRecord& s = resumed.by_ordinal.at(plan[written].ordinal);
-            out.append(s.line);
-            result.accepted += s.record.accepted;
-            records.push_back(std::move(s.record));
+            auto s = resumed.by_ordinal.find(plan[written].ordinal);
+            out.append(s->second.line);
+            result.accepted += s->second.record.accepted;
+            summary.add(s->second.record);
+            resumed.by_ordinal.erase(s);
+            ++recorded;
         }
     };
     ParallelCallbacks callbacks;
     callbacks.deliver = [&](size_t k, CandidateRecord&& record) {
         writeEarlierUpTo(todo_position[k]);
-        out.append(recordJsonLine(study, record));
+        out.append(recordJsonLine(study, record, options.records));
         ++written;
+        ++recorded;
         ++result.computed;
         result.accepted += record.accepted;
-        records.push_back(std::move(record));
+        summary.add(record);
         progress.update(static_cast<int>(written), result.accepted);
     };
     callbacks.idle = [&] { progress.update(static_cast<int>(written), result.accepted); };
@@ -154,13 +181,13 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
             auto s = resumed.by_ordinal.find(plan[p].ordinal);
             if (s == resumed.by_ordinal.end()) continue;
             out.append(s->second.line);
-            records.push_back(std::move(s->second.record));
+            ++recorded;
         }
     }
     out.close();
     result.compute_time = compute_clock.elapsed();
-    progress.finish(static_cast<int>(records.size()), result.accepted);
-    result.recorded = static_cast<int>(records.size());
+    progress.finish(recorded, result.accepted);
+    result.recorded = recorded;
     result.interrupted_by = InterruptGuard::signal();
     if (result.interrupted_by != 0 && result.recorded < result.planned) {
         result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -172,7 +199,7 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
     if (options.shard.whole()) {
         const PhaseClock outputs_clock;
-        writeStudyOutputs(study, records, options.out_dir, options.report);
+        writeStudyOutputs(study, summary, options.out_dir, options.report);
         result.outputs_time = outputs_clock.elapsed();
         result.summarized = true;
     }

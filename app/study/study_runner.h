@@ -9,7 +9,9 @@
 #include "app/common/directory_lock.h"
 #include "app/common/phase_clock.h"
 #include "app/study/candidate_evaluator.h"
+#include "app/study/candidate_record_json.h"
 #include "app/study/study_plan.h"
+#include "app/study/study_summary.h"
 #include "app/study/study_types.h"
 
 namespace ankle {
@@ -19,9 +21,10 @@ struct StudyRunOptions {
     int models = 0;  // every run's candidate count when > 0 (--models)
     Shard shard;
     int threads = 1;
-    bool resume = false;   // reuse the records of an earlier run of the same study in out_dir
-    bool progress = true;  // on stderr
-    bool report = true;    // write report.md (tests of the records alone switch it off)
+    bool resume = false;                           // reuse the records of an earlier run of the same study in out_dir
+    bool progress = true;                          // on stderr
+    bool report = true;                            // write report.md (tests of the records alone switch it off)
+    RecordDetail records = RecordDetail::Compact;  // --records; a resumed directory's must match
 };
 
 struct StudyRunResult {
@@ -58,8 +61,10 @@ constexpr const char* kReport = "report.md";
 // resuming a directory that holds another study or records it cannot read.
 StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options);
 
-// The final outputs of a complete set of records (in ordinal order): summary.json, then
-// report.md. Shared by runStudy and mergeShards.
+// The final outputs of a complete set of records: summary.json, then report.md. Shared by
+// runStudy and mergeShards, which stream the records through `records`.
+void writeStudyOutputs(const StudyDescription& study, SummaryAccumulator& records, const std::string& dir, bool report);
+// The same from records held in memory (in any order).
 void writeStudyOutputs(const StudyDescription& study, const std::vector<CandidateRecord>& records,
                        const std::string& dir, bool report);
 

@@ -19,78 +19,162 @@ double mean(double sum, int n) { return n > 0 ? sum / n : kNaN; }
 
 }  // namespace
 
-StudySummary summarize(const StudyDescription& study, const std::vector<CandidateRecord>& records) {
-    // Sums in (run, index) order, so the last bits do not depend on the order given.
-    std::vector<const CandidateRecord*> sorted;
-    for (const CandidateRecord& r : records) sorted.push_back(&r);
-    std::sort(sorted.begin(), sorted.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
-        return a->run != b->run ? a->run < b->run : a->index < b->index;
-    });
+struct SummaryAccumulator::Run {
+    RunSummary s;
+    std::vector<double> prestrain_sum, prestrain_max;
+    std::vector<int> slack;
+    std::vector<double> error_sum, error_max;
+    // The error's range over the neutral zones: sums and maxima of each end.
+    std::vector<double> lo_sum, hi_sum, lo_max, hi_max;
+    std::vector<int> zones;
+    std::map<std::string, int> rejections;
+    std::vector<CandidateRecord> sample;  // accepted models kept for the report
+    std::size_t stride = 1;               // every stride-th accepted model is in the sample
+    std::vector<CandidateRecord> rejected;
+};
 
-    const std::vector<std::string> approaches = approachNames(study);
-    const size_t n_lig = study.base.ligaments.size();
+SummaryAccumulator::SummaryAccumulator(const StudyDescription& study, std::size_t report_sample)
+    : study_(study), sample_(std::max<std::size_t>(1, report_sample)) {
+    const std::size_t n_lig = study.base.ligaments.size(), n_app = approachNames(study).size();
+    for (const StudyRun& run : study.runs) {
+        auto r = std::make_unique<Run>();
+        r->s.id = run.id;
+        r->s.geo_mod_mm = run.geo_mod_mm;
+        r->s.mat_mod_pct = run.mat_mod_pct;
+        r->s.m = run.m;
+        r->prestrain_sum.assign(n_lig, 0);
+        r->prestrain_max.assign(n_lig, kNaN);
+        r->slack.assign(n_lig, 0);
+        r->error_sum.assign(n_app, 0);
+        r->error_max.assign(n_app, kNaN);
+        r->lo_sum.assign(n_app, 0);
+        r->hi_sum.assign(n_app, 0);
+        r->lo_max.assign(n_app, kNaN);
+        r->hi_max.assign(n_app, kNaN);
+        r->zones.assign(n_app, 0);
+        r->s.accepted_errors.resize(n_app);
+        runs_.push_back(std::move(r));
+    }
+}
+
+SummaryAccumulator::~SummaryAccumulator() = default;
+
+void SummaryAccumulator::add(const CandidateRecord& c) {
+    Run& r = *runs_.at(static_cast<std::size_t>(c.run));
+    RunSummary& s = r.s;
+    ++s.candidates;
+    if (!c.accepted) {
+        ++r.rejections[c.reject_reason + " (" + c.failed_variant + ")"];
+        CandidateRecord slim;  // what the report's rejection table shows
+        slim.run = c.run;
+        slim.index = c.index;
+        slim.reject_reason = c.reject_reason;
+        slim.failed_variant = c.failed_variant;
+        slim.reject_detail = c.reject_detail;
+        r.rejected.push_back(std::move(slim));
+        return;
+    }
+    const std::size_t n_lig = r.prestrain_sum.size(), n_app = r.error_sum.size();
+    const auto maxOf = [](double acc, double x) { return std::isnan(acc) ? x : std::max(acc, x); };
+    const std::size_t ordinal = static_cast<std::size_t>(s.accepted++);
+    for (std::size_t i = 0; i < n_lig; ++i) {
+        const double pct = 100.0 * std::max(0.0, c.prestrain.at(i));
+        r.slack[i] += c.prestrain[i] <= 0;
+        r.prestrain_sum[i] += pct;
+        r.prestrain_max[i] = maxOf(r.prestrain_max[i], pct);
+    }
+    s.reference_zones += c.reference_zone.exists;
+    for (std::size_t k = 0; k < n_app; ++k) {
+        const double e = c.error_deg.at(k);
+        r.error_sum[k] += e;
+        r.error_max[k] = maxOf(r.error_max[k], e);
+        // Records from before the zones were bounded have no range: the error alone.
+        const bool ranged = k < c.error_range_deg.size();
+        const double lo = ranged ? c.error_range_deg[k].at(0) : e, hi = ranged ? c.error_range_deg[k].at(1) : e;
+        r.lo_sum[k] += lo;
+        r.hi_sum[k] += hi;
+        r.lo_max[k] = maxOf(r.lo_max[k], lo);
+        r.hi_max[k] = maxOf(r.hi_max[k], hi);
+        r.zones[k] += k < c.approach_zone.size() && c.approach_zone[k].exists;
+        s.accepted_errors[k].push_back(e);
+    }
+    if (ordinal % r.stride != 0) return;
+    CandidateRecord slim;  // what the report's figures draw of a model
+    slim.run = c.run;
+    slim.index = c.index;
+    slim.accepted = true;
+    slim.model = c.model;
+    slim.slack_mm = c.slack_mm;
+    slim.rest_theta_deg = c.rest_theta_deg;
+    slim.rest_x_mm = c.rest_x_mm;
+    slim.rest_y_mm = c.rest_y_mm;
+    slim.rest_inversion_deg = c.rest_inversion_deg;
+    slim.rest_internal_rotation_deg = c.rest_internal_rotation_deg;
+    slim.rest_z_mm = c.rest_z_mm;
+    slim.prestrain = c.prestrain;
+    slim.reference = c.reference;
+    slim.error_deg = c.error_deg;
+    slim.solves = c.solves;
+    r.sample.push_back(std::move(slim));
+    if (r.sample.size() > 2 * sample_) {  // every other one goes: the stride doubles
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < r.sample.size(); j += 2) r.sample[kept++] = std::move(r.sample[j]);
+        r.sample.resize(kept);
+        r.stride *= 2;
+    }
+}
+
+StudySummary SummaryAccumulator::finish() {
     StudySummary out;
-    for (size_t r = 0; r < study.runs.size(); ++r) {
-        const StudyRun& run = study.runs[r];
-        RunSummary s;
-        s.id = run.id;
-        s.geo_mod_mm = run.geo_mod_mm;
-        s.mat_mod_pct = run.mat_mod_pct;
-        s.m = run.m;
-        std::vector<double> prestrain_sum(n_lig, 0), prestrain_max(n_lig, kNaN);
-        std::vector<int> slack(n_lig, 0);
-        std::vector<double> error_sum(approaches.size(), 0), error_max(approaches.size(), kNaN);
-        // The error's range over the neutral zones: sums and maxima of each end.
-        std::vector<double> lo_sum(approaches.size(), 0), hi_sum(approaches.size(), 0);
-        std::vector<double> lo_max(approaches.size(), kNaN), hi_max(approaches.size(), kNaN);
-        std::vector<int> zones(approaches.size(), 0);
-        const auto maxOf = [](double acc, double x) { return std::isnan(acc) ? x : std::max(acc, x); };
-        std::map<std::string, int> rejections;
-        for (const CandidateRecord* c : sorted) {
-            if (c->run != static_cast<int>(r)) continue;
-            ++s.candidates;
-            if (!c->accepted) {
-                ++rejections[c->reject_reason + " (" + c->failed_variant + ")"];
-                continue;
-            }
-            ++s.accepted;
-            for (size_t i = 0; i < n_lig; ++i) {
-                const double pct = 100.0 * std::max(0.0, c->prestrain.at(i));
-                slack[i] += c->prestrain[i] <= 0;
-                prestrain_sum[i] += pct;
-                prestrain_max[i] = std::isnan(prestrain_max[i]) ? pct : std::max(prestrain_max[i], pct);
-            }
-            s.reference_zones += c->reference_zone.exists;
-            for (size_t k = 0; k < approaches.size(); ++k) {
-                const double e = c->error_deg.at(k);
-                error_sum[k] += e;
-                error_max[k] = std::isnan(error_max[k]) ? e : std::max(error_max[k], e);
-                // Records from before the zones were bounded have no range: the error alone.
-                const bool ranged = k < c->error_range_deg.size();
-                const double lo = ranged ? c->error_range_deg[k].at(0) : e,
-                             hi = ranged ? c->error_range_deg[k].at(1) : e;
-                lo_sum[k] += lo;
-                hi_sum[k] += hi;
-                lo_max[k] = maxOf(lo_max[k], lo);
-                hi_max[k] = maxOf(hi_max[k], hi);
-                zones[k] += k < c->approach_zone.size() && c->approach_zone[k].exists;
-            }
-        }
-        for (size_t i = 0; i < n_lig; ++i)
-            s.prestrain.push_back({study.base.ligaments[i].name, mean(prestrain_sum[i], s.accepted), prestrain_max[i],
-                                   s.accepted > 0 ? static_cast<double>(slack[i]) / s.accepted : kNaN});
-        for (size_t k = 0; k < approaches.size(); ++k)
-            s.error_deg.push_back({approaches[k], mean(error_sum[k], s.accepted), error_max[k],
-                                   mean(lo_sum[k], s.accepted), mean(hi_sum[k], s.accepted), lo_max[k], hi_max[k],
-                                   zones[k]});
-        s.rejections.assign(rejections.begin(), rejections.end());
+    const std::vector<std::string> approaches = approachNames(study_);
+    for (std::size_t i = 0; i < runs_.size(); ++i) {
+        Run& r = *runs_[i];
+        RunSummary s = r.s;
+        const std::size_t n_lig = r.prestrain_sum.size();
+        for (std::size_t l = 0; l < n_lig; ++l)
+            s.prestrain.push_back({study_.base.ligaments[l].name, mean(r.prestrain_sum[l], s.accepted),
+                                   r.prestrain_max[l],
+                                   s.accepted > 0 ? static_cast<double>(r.slack[l]) / s.accepted : kNaN});
+        for (std::size_t k = 0; k < approaches.size(); ++k)
+            s.error_deg.push_back({approaches[k], mean(r.error_sum[k], s.accepted), r.error_max[k],
+                                   mean(r.lo_sum[k], s.accepted), mean(r.hi_sum[k], s.accepted), r.lo_max[k],
+                                   r.hi_max[k], r.zones[k]});
+        s.rejections.assign(r.rejections.begin(), r.rejections.end());
         out.candidates += s.candidates;
         out.accepted += s.accepted;
         out.runs.push_back(std::move(s));
     }
     out.success_ratio = out.candidates > 0 ? static_cast<double>(out.accepted) / out.candidates : kNaN;
-    addPairedStatistics(study, sorted, out);
+    addPairedStatistics(study_, out);
     return out;
+}
+
+std::vector<CandidateRecord> SummaryAccumulator::takeReportRecords() {
+    std::vector<CandidateRecord> out;
+    for (const std::unique_ptr<Run>& r : runs_) {
+        // Both lists are in candidate order: merge them.
+        std::size_t a = 0, b = 0;
+        while (a < r->sample.size() || b < r->rejected.size()) {
+            const bool take_sample =
+                b == r->rejected.size() || (a < r->sample.size() && r->sample[a].index < r->rejected[b].index);
+            out.push_back(std::move(take_sample ? r->sample[a++] : r->rejected[b++]));
+        }
+        r->sample.clear();
+        r->rejected.clear();
+    }
+    return out;
+}
+
+StudySummary summarize(const StudyDescription& study, const std::vector<CandidateRecord>& records) {
+    // In (run, index) order, so that the last bits do not depend on the order given.
+    std::vector<const CandidateRecord*> sorted;
+    for (const CandidateRecord& r : records) sorted.push_back(&r);
+    std::sort(sorted.begin(), sorted.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
+        return a->run != b->run ? a->run < b->run : a->index < b->index;
+    });
+    SummaryAccumulator acc(study);
+    for (const CandidateRecord* r : sorted) acc.add(*r);
+    return acc.finish();
 }
 
 std::string summaryJson(const StudyDescription& study, const StudySummary& summary) {

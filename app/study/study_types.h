@@ -118,6 +118,10 @@ struct RunSummary {
     std::vector<PairComparison> comparisons;              // every pair (a before b in error_deg's order)
     int reference_zones = 0;                              // accepted candidates whose reference rest has a neutral zone
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
+    // accepted_errors[k][i]: approach k's error on the run's i-th accepted candidate (in
+    // candidate order), what the paired statistics and the report's error figures need of
+    // each candidate (not in summary.json).
+    std::vector<std::vector<double>> accepted_errors;
 };
 
 struct StudySummary {
