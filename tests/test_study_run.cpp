@@ -49,8 +49,10 @@ protected:
     }
     void TearDown() override { fs::remove_all(root_); }
 
-    StudyRunResult run(const std::string& name, int threads, Shard shard = {}, bool resume = false, int models = 0) {
+    StudyRunResult run(const std::string& name, int threads, Shard shard = {}, bool resume = false, int models = 0,
+                       RecordDetail records = RecordDetail::Compact) {
         StudyRunOptions o;
+        o.records = records;
         o.out_dir = dir(name);
         o.threads = threads;
         o.shard = shard;
@@ -164,6 +166,60 @@ TEST_F(StudyDirectory, ResumeOfAShardThenMerge) {
     EXPECT_EQ(file("b", study_files::kCandidates), b);
     mergeShards({dir("a"), dir("b")}, dir("m"), false);
     EXPECT_EQ(file("m", study_files::kCandidates), whole);
+}
+
+// --records full keeps every curve and statistic, and summarizes to the same bytes; a
+// directory resumes and merges only with the detail it holds.
+TEST_F(StudyDirectory, FullRecordsGiveTheSameSummaryAndKeepTheirDetail) {
+    reference();
+    run("full", 2, Shard{}, false, 0, RecordDetail::Full);
+    EXPECT_EQ(file("full", study_files::kSummary), reference_summary_);
+    const std::string full = file("full", study_files::kCandidates);
+    EXPECT_GT(full.size(), 2 * reference_.size());
+    EXPECT_NE(file("full", study_files::kManifest).find("\"records\": \"full\""), std::string::npos);
+    EXPECT_THROW(run("full", 1, Shard{}, true), std::runtime_error);  // compact asked, full held
+    fs::resize_file(root_ / "full" / study_files::kCandidates, full.find('\n') + 1);
+    EXPECT_EQ(run("full", 1, Shard{}, true, 0, RecordDetail::Full).reused, 1);
+    EXPECT_EQ(file("full", study_files::kCandidates), full);
+    run("c0", 1, Shard{0, 2});
+    run("f1", 1, Shard{1, 2}, false, 0, RecordDetail::Full);
+    EXPECT_THROW(mergeShards({dir("c0"), dir("f1")}, dir("m"), false), std::runtime_error);
+}
+
+// Merge streams each shard in candidate order: a shard whose records are out of order is
+// refused, and the output directory keeps what it had.
+TEST_F(StudyDirectory, MergeRefusesAShardOutOfOrder) {
+    const std::string whole = reference();
+    run("s0", 1, Shard{0, 2});
+    run("s1", 1, Shard{1, 2});
+    mergeShards({dir("s0"), dir("s1")}, dir("m"), false);
+    ASSERT_EQ(file("m", study_files::kCandidates), whole);
+    const fs::path records = root_ / "s1" / study_files::kCandidates;
+    const std::string text = slurp(records);
+    const size_t first = text.find('\n') + 1, second = text.find('\n', first) + 1;
+    std::ofstream(records, std::ios::binary)
+        << text.substr(first, second - first) << text.substr(0, first) << text.substr(second);
+    EXPECT_THROW(mergeShards({dir("s0"), dir("s1")}, dir("m"), false), std::runtime_error);
+    EXPECT_EQ(file("m", study_files::kCandidates), whole);
+    EXPECT_EQ(file("m", study_files::kSummary), reference_summary_);
+}
+
+// A resumed study whose records have a gap (an interrupted run's later records after the
+// ones it had not reached) gives the bytes of a fresh run.
+TEST_F(StudyDirectory, ResumeAcrossAGapGivesTheFreshBytes) {
+    const std::string whole = reference();
+    run("gap", 1);
+    std::vector<std::string> lines;
+    std::istringstream in(whole);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::ofstream out(root_ / "gap" / study_files::kCandidates, std::ios::binary);
+    for (int i : {0, 1, 2, 3, 7, 8, 10, 2}) out << lines[i] << '\n';  // a gap, and a duplicate
+    out.close();
+    const StudyRunResult r = run("gap", 2, Shard{}, true);
+    EXPECT_EQ(r.reused, 7);
+    EXPECT_EQ(r.computed, 5);
+    EXPECT_EQ(file("gap", study_files::kCandidates), whole);
+    EXPECT_EQ(file("gap", study_files::kSummary), reference_summary_);
 }
 
 TEST_F(StudyDirectory, ResumeRefusesAnotherStudy) {
@@ -289,6 +345,63 @@ TEST(StudyRecords, ReadBackExactly) {
             EXPECT_EQ(r.reference.dtheta_deg.size(), 51u);
         }
     }
+}
+
+// Both details read back to the same values, every double exactly: a compact record holds
+// what the summary, the report and --resume use, a full one everything.
+TEST(StudyRecords, CompactAndFullRecordsReadBackExactly) {
+    const StudyDescription study = smallStudy();
+    CandidateEvaluator evaluator(study);
+    std::vector<CandidateRecord> original, compact, full;
+    for (int run = 0; run < 2; ++run)
+        for (int j = 0; j < 6; ++j) {
+            original.push_back(evaluator.evaluate(run, j));
+            const CandidateRecord& r = original.back();
+            for (RecordDetail detail : {RecordDetail::Compact, RecordDetail::Full}) {
+                const std::string line = recordJsonLine(study, r, detail);
+                const CandidateRecord back = recordFromJson(study, parseJson(line));
+                EXPECT_EQ(recordJsonLine(study, back, detail), line);
+                EXPECT_EQ(back.accepted, r.accepted);
+                EXPECT_EQ(back.reject_reason, r.reject_reason);
+                EXPECT_EQ(back.slack_mm, r.slack_mm);
+                EXPECT_EQ(back.rest_length_mm, r.rest_length_mm);
+                EXPECT_EQ(back.prestrain, r.prestrain);
+                EXPECT_EQ(back.rest_theta_deg, r.rest_theta_deg);
+                EXPECT_EQ(back.rest_x_mm, r.rest_x_mm);
+                EXPECT_EQ(back.rest_y_mm, r.rest_y_mm);
+                EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
+                EXPECT_EQ(back.error_deg, r.error_deg);
+                EXPECT_EQ(back.error_range_deg, r.error_range_deg);
+                EXPECT_EQ(back.reference_zone.exists, r.reference_zone.exists);
+                ASSERT_EQ(back.approaches.size(), r.approaches.size());
+                for (size_t k = 0; k < r.approach_zone.size(); ++k)
+                    EXPECT_EQ(back.approach_zone.at(k).exists, r.approach_zone[k].exists);
+                EXPECT_EQ(back.solves, r.solves);
+                for (size_t i = 0; i < r.model.ligaments.size(); ++i) {
+                    EXPECT_EQ(back.model.ligaments[i].origin.point_mm, r.model.ligaments[i].origin.point_mm);
+                    EXPECT_EQ(back.model.ligaments[i].insertion.point_mm, r.model.ligaments[i].insertion.point_mm);
+                    EXPECT_EQ(back.model.ligaments[i].parameters.at("A"), r.model.ligaments[i].parameters.at("A"));
+                }
+                for (size_t c = 0; c < r.model.contacts.size(); ++c) {
+                    EXPECT_EQ(back.model.contacts[c].first.centre_mm, r.model.contacts[c].first.centre_mm);
+                    EXPECT_EQ(back.model.contacts[c].second.E_MPa, r.model.contacts[c].second.E_MPa);
+                }
+                if (detail == RecordDetail::Full) {
+                    for (size_t k = 0; k < r.approaches.size(); ++k)
+                        EXPECT_EQ(back.approaches[k].dtheta_deg, r.approaches[k].dtheta_deg);
+                    EXPECT_EQ(back.approach_slack_mm, r.approach_slack_mm);
+                    EXPECT_EQ(back.approach_rest, r.approach_rest);
+                    EXPECT_EQ(back.reference_stats.iterations, r.reference_stats.iterations);
+                    EXPECT_EQ(back.approach_stats.size(), r.approach_stats.size());
+                    full.push_back(back);
+                } else {
+                    EXPECT_LT(line.size(), recordJsonLine(study, r, RecordDetail::Full).size() / 2);
+                    compact.push_back(back);
+                }
+            }
+        }
+    EXPECT_EQ(summaryJson(study, summarize(study, compact)), summaryJson(study, summarize(study, original)));
+    EXPECT_EQ(summaryJson(study, summarize(study, full)), summaryJson(study, summarize(study, original)));
 }
 
 TEST(StudyRecords, FreeJointRecordsReadBack) {

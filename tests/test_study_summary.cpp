@@ -102,5 +102,28 @@ TEST(StudySummary, ARunWithNothingAcceptedHasNoAverages) {
     EXPECT_TRUE(v.at("runs").asArray()[0].at("error_deg").at("strain-free").at("avg").isNull());
 }
 
+// The streaming summary keeps every accepted candidate's errors and, for the report, an
+// evenly spread sample: all of a run's accepted models up to twice the sample size, then
+// every 2^k-th, in candidate order.
+TEST(SummaryAccumulator, KeepsEveryErrorAndAnEvenSampleOfTheModels) {
+    StudyDescription study = twoRunStudy();
+    study.runs[0].candidates = 12;
+    SummaryAccumulator acc(study, 2);
+    std::vector<CandidateRecord> all;
+    for (int j = 0; j < 12; ++j)
+        all.push_back(j == 3 ? rejected(0, j, "unstable", "reference") : accepted(0, j, 0.01 * j, 1.0 + j));
+    for (const CandidateRecord& c : all) acc.add(c);
+    const StudySummary s = acc.finish();
+    EXPECT_EQ(summaryJson(study, s), summaryJson(study, summarize(study, all)));
+    ASSERT_EQ(s.runs[0].accepted_errors.size(), approachNames(study).size());
+    ASSERT_EQ(s.runs[0].accepted_errors[0].size(), 11u);
+    EXPECT_EQ(s.runs[0].accepted_errors[1][3], 2 * (1.0 + 4));  // the 4th accepted is candidate 4
+    // 11 accepted, at most 4 kept: positions 0, 4, 8 among the accepted (candidates 0, 5, 9),
+    // and the rejected one, in candidate order.
+    std::vector<int> kept;
+    for (const CandidateRecord& c : acc.takeReportRecords()) kept.push_back(c.index);
+    EXPECT_EQ(kept, (std::vector<int>{0, 3, 5, 9}));
+}
+
 }  // namespace
 }  // namespace ankle

@@ -157,23 +157,25 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
             const std::vector<std::string> names = namesOf(rows[r]);
             s << "set title " << gnuplotQuote(rows[r].label() + ": " + rows[r].params()) << "\n";
             std::vector<std::string> files;
+            // Every accepted model's errors (the summary's: the records may be a sample).
+            const std::vector<std::vector<double>> errors =
+                runErrors(rows[r], sorted, static_cast<int>(r), names.size());
             for (std::size_t k = 0; k < names.size(); ++k) {
                 std::ostringstream d;
                 double sum = 0, sum2 = 0;
                 int count = 0;
-                const std::vector<const CandidateRecord*> models = acceptedOf(sorted, {static_cast<int>(r)});
+                const std::size_t models = errors[k].size();
                 // About 200 points a curve: the figure's look, at a fraction of gnuplot's time.
-                const int step = std::max<int>(1, static_cast<int>(models.size()) / 200);
-                for (const CandidateRecord* c : models) {
-                    if (c->error_deg.size() <= k) continue;
-                    const double e = c->error_deg[k];
+                const int step = std::max<int>(1, static_cast<int>(models) / 200);
+                for (const double e : errors[k]) {
+                    if (std::isnan(e)) continue;  // a record without this approach's error
                     sum += e;
                     sum2 += e * e;
                     ++count;
                     const double mean = sum / count;
                     const double var = count > 1 ? std::max(0.0, (sum2 - count * mean * mean) / (count - 1)) : 0.0;
                     const double half = count > 1 ? 1.96 * std::sqrt(var / count) : 0.0;
-                    if (count % step == 0 || count == static_cast<int>(models.size()))
+                    if (count % step == 0 || count == static_cast<int>(models))
                         d << count << ' ' << num(mean) << ' ' << num(mean - half) << ' ' << num(mean + half) << '\n';
                 }
                 files.push_back(count > 0 ? w.data(d.str()) : "");

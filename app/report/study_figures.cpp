@@ -53,6 +53,23 @@ Sketch sketchOf(const CandidateRecord& rec) {
 // for all of them, so that a figure costs gnuplot the same at any study size.
 constexpr std::size_t kDrawnSample = 40;
 
+// The accepted models of `runs`: the summary's count, which the records given to the
+// report (a sample of each large run, SummaryAccumulator) may fall short of.
+std::size_t acceptedCount(const std::vector<RunRow>& rows, const std::vector<int>& runs, std::size_t given) {
+    std::size_t n = 0;
+    for (int r : runs) n += static_cast<std::size_t>(std::max(0, rows.at(static_cast<std::size_t>(r)).accepted));
+    return std::max(n, given);
+}
+
+// What a caption adds when a figure stands for more models than it was given.
+std::string sampledNote(const std::vector<RunRow>& rows, const std::vector<const CandidateRecord*>& sorted) {
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        if (acceptedOf(sorted, {static_cast<int>(r)}).size() < static_cast<std::size_t>(rows[r].accepted))
+            return " In a run of more accepted models than the report keeps, the bands, outlines and drawn sample come "
+                   "from an evenly spread sample of them (every 2^k-th in candidate order, at least 1024).";
+    return "";
+}
+
 std::string sampleNote(std::size_t drawn, std::size_t total) {
     return drawn == total ? "all " + std::to_string(total) + " drawn"
                           : std::to_string(drawn) + " of " + std::to_string(total) + " drawn";
@@ -74,7 +91,8 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
         "with its contact spheres as grey circles), and around every attachment point and sphere centre the outline "
         "that "
         "holds 90 % of all the panel's models (the convex hull of the 90 % of their positions nearest the median "
-        "position). The first accepted model of the panel is drawn in solid black.";
+        "position). The first accepted model of the panel is drawn in solid black." +
+        sampledNote(rows, sorted);
     const int panels = std::max<int>(1, static_cast<int>(groups.size()));
     plan.width = 620 * panels + 40;
     plan.height = 720;
@@ -133,7 +151,8 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
         for (std::size_t g = 0; g < groups.size(); ++g) {
             s << "set title "
               << gnuplotQuote("geo_mod ±" + param(groups[g].geo) + " mm (" + groups[g].runList(rows) +
-                              "): " + std::to_string(models[g].size()) + " accepted models")
+                              "): " + std::to_string(acceptedCount(rows, groups[g].runs, models[g].size())) +
+                              " accepted models")
               << "\n";
             if (models[g].empty()) {
                 s << "set label 1 'no accepted models' at graph 0.5,0.5 center\nset key off\nplot NaN notitle\n"
@@ -193,10 +212,11 @@ FigurePlan geometryFigure(const std::vector<GeoGroup>& groups, const std::vector
             const CandidateRecord& h = *models[g].front();
             s << ", \\\n     keyentry with lines lc rgb '#9a9a9a' lw 1.5 title 'contact spheres'"
               << ", \\\n     keyentry with lines lc rgb '#505050' lw 1.5 title "
-              << gnuplotQuote("90 % outlines of all " + std::to_string(models[g].size()))
+              << gnuplotQuote("90 % outlines of all " +
+                              std::to_string(acceptedCount(rows, groups[g].runs, models[g].size())))
               << ", \\\n     keyentry with lines lc rgb 'black' lw 2.5 title "
               << gnuplotQuote("run " + rows[h.run].id + " #" + std::to_string(h.index) + "; " +
-                              sampleNote(drawn[g].size(), models[g].size()))
+                              sampleNote(drawn[g].size(), acceptedCount(rows, groups[g].runs, models[g].size())))
               << "\n";
         }
         s << "unset multiplot\n";
@@ -219,6 +239,7 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                    "the models at each load step (5–95 % and 25–75 % quantiles), the thick line is their median, "
                    "thin lines are an evenly spread sample of at most " +
                    std::to_string(kDrawnSample) + " models, and the base model's response is in black.";
+    plan.caption += sampledNote(rows, sorted);
     if (summary.base_response.dtheta_deg.empty()) plan.caption += " The base model's response was not available.";
     const int panels = std::max<int>(1, static_cast<int>(group.runs.size()));
     plan.width = 100 + 620 * panels;
@@ -282,7 +303,7 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
             const std::string c = colour(static_cast<int>(k));
             s << "set title "
               << gnuplotQuote(rows[r].label() + ": mat ±" + param(rows[r].mat) + " %, m = " + param(rows[r].m) + " (" +
-                              std::to_string(p.models.size()) + " models)")
+                              std::to_string(acceptedCount(rows, {r}, p.models.size())) + " models)")
               << "\n";
             std::vector<std::string> clauses;
             if (!p.models.empty()) {
@@ -305,7 +326,9 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                                   "' fs transparent solid 0.35 noborder title '50 % of the models'");
                 clauses.push_back(gnuplotQuote(w.data(sample.str())) + " with lines lc rgb '" + translucent(c, 0.35) +
                                   "' lw 0.7 title " +
-                                  gnuplotQuote("models (" + sampleNote(drawn.size(), p.models.size()) + ")"));
+                                  gnuplotQuote("models (" +
+                                               sampleNote(drawn.size(), acceptedCount(rows, {r}, p.models.size())) +
+                                               ")"));
                 clauses.push_back(b + " using 1:4 with lines lc rgb '" + c + "' lw 3 title 'median'");
             } else {
                 s << "set label 1 'no accepted models' at graph 0.5,0.5 center\n";
