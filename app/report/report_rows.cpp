@@ -112,12 +112,14 @@ std::vector<const CandidateRecord*> sortedRecords(const std::vector<CandidateRec
     return sorted;
 }
 
-std::vector<std::vector<double>> runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
-                                           int run, std::size_t approaches) {
+const std::vector<std::vector<double>>& runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
+                                                  int run, std::size_t approaches,
+                                                  std::vector<std::vector<double>>& storage) {
     if (row.summary && row.summary->accepted_errors.size() == approaches &&
         (approaches == 0 || static_cast<int>(row.summary->accepted_errors[0].size()) == row.summary->accepted))
         return row.summary->accepted_errors;
-    std::vector<std::vector<double>> out(approaches);
+    std::vector<std::vector<double>>& out = storage;
+    out.assign(approaches, {});
     for (const CandidateRecord* rec : acceptedOf(sorted, {run})) {
         if (rec->error_deg.empty()) continue;
         for (std::size_t k = 0; k < approaches; ++k)

@@ -54,8 +54,10 @@ std::vector<const CandidateRecord*> acceptedOf(const std::vector<const Candidate
 // the summary's, which has every accepted candidate (the records given to the report may
 // be a sample of them), or, for a summary without them, the records' (NaN where a record
 // has fewer than `approaches`).
-std::vector<std::vector<double>> runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
-                                           int run, std::size_t approaches);
+// The summary's are returned as they are (no copy); the records' are built in `storage`.
+const std::vector<std::vector<double>>& runErrors(const RunRow& row, const std::vector<const CandidateRecord*>& sorted,
+                                                  int run, std::size_t approaches,
+                                                  std::vector<std::vector<double>>& storage);
 
 // The sweep moments [N·m] of n load steps.
 std::vector<double> momentsFor(const Load& load, const StudySummary& summary, std::size_t n);

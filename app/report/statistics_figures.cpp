@@ -158,8 +158,9 @@ FigurePlan convergenceFigure(const std::vector<RunRow>& rows, const std::vector<
             s << "set title " << gnuplotQuote(rows[r].label() + ": " + rows[r].params()) << "\n";
             std::vector<std::string> files;
             // Every accepted model's errors (the summary's: the records may be a sample).
-            const std::vector<std::vector<double>> errors =
-                runErrors(rows[r], sorted, static_cast<int>(r), names.size());
+            std::vector<std::vector<double>> storage;
+            const std::vector<std::vector<double>>& errors =
+                runErrors(rows[r], sorted, static_cast<int>(r), names.size(), storage);
             for (std::size_t k = 0; k < names.size(); ++k) {
                 std::ostringstream d;
                 double sum = 0, sum2 = 0;

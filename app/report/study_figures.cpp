@@ -386,8 +386,9 @@ FigurePlan errorFigure(const std::vector<RunRow>& rows, const std::vector<std::s
             s << "set title "
               << gnuplotQuote(row.label() + ": " + row.params() + " (" + std::to_string(row.accepted) + " models)")
               << "\n";
-            const std::vector<std::vector<double>> errors =
-                runErrors(row, sorted, static_cast<int>(r), static_cast<std::size_t>(k_count));
+            std::vector<std::vector<double>> storage;
+            const std::vector<std::vector<double>>& errors =
+                runErrors(row, sorted, static_cast<int>(r), static_cast<std::size_t>(k_count), storage);
             const std::size_t with_errors = k_count > 0 ? errors[0].size() : 0;
             if (with_errors == 0) {
                 s << "set label 1 'no accepted models' at graph 0.5,0.5 center\nset yrange [0:1]\nset key off\n"

@@ -22,9 +22,14 @@ EvaluatorTimings evaluateTasksInOrder(const StudyDescription& study, size_t n, i
                                       const ParallelCallbacks& callbacks) {
     threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<size_t>(n, 1))));
 
-    std::vector<std::unique_ptr<CandidateRecord>> slots(n);  // finished, not yet delivered
+    // Finished records not yet delivered, task k in slot k % window: a worker runs at most
+    // `window` tasks ahead of the delivery, so the records held stay bounded however long
+    // one slow candidate takes and however many tasks there are.
+    const size_t window = 64 * static_cast<size_t>(threads);
+    std::vector<std::unique_ptr<CandidateRecord>> slots(std::min(n, window));
+    size_t delivered = 0;  // tasks [0, delivered) handed to the consumer (under `mutex`)
     std::mutex mutex;
-    std::condition_variable ready;
+    std::condition_variable ready, room;
     std::atomic<size_t> next{0};
     std::atomic<bool> stop{false};
     std::exception_ptr failure;
@@ -35,9 +40,15 @@ EvaluatorTimings evaluateTasksInOrder(const StudyDescription& study, size_t n, i
         CandidateEvaluator evaluator(study);
         try {
             for (size_t k; !stop && !cancelled() && (k = next++) < n;) {
+                {
+                    std::unique_lock<std::mutex> lock(mutex);
+                    while (k >= delivered + window && !stop && !cancelled())
+                        room.wait_for(lock, std::chrono::milliseconds(50));
+                    if (k >= delivered + window) break;  // stopped while waiting for room
+                }
                 auto record = std::make_unique<CandidateRecord>(task(evaluator, k));
                 std::lock_guard<std::mutex> lock(mutex);
-                slots[k] = std::move(record);
+                slots[k % window] = std::move(record);
                 ready.notify_all();
             }
         } catch (...) {
@@ -63,23 +74,26 @@ EvaluatorTimings evaluateTasksInOrder(const StudyDescription& study, size_t n, i
             std::unique_ptr<CandidateRecord> record;
             {
                 std::unique_lock<std::mutex> lock(mutex);
-                while (!slots[k] && !failure && !cancelled()) {
+                std::unique_ptr<CandidateRecord>& slot = slots[k % window];
+                while (!slot && !failure && !cancelled()) {
                     ready.wait_for(lock, std::chrono::milliseconds(50));
-                    if (!slots[k] && !failure && !cancelled() && callbacks.idle) {
+                    if (!slot && !failure && !cancelled() && callbacks.idle) {
                         lock.unlock();
                         callbacks.idle();
                         lock.lock();
                     }
                 }
                 if (failure) break;
-                if (!slots[k]) {  // cancelled: let the workers finish what they started
+                if (!slot) {  // cancelled: let the workers finish what they started
                     lock.unlock();
                     join();
                     lock.lock();
                     if (failure) break;
-                    if (!slots[k]) break;
+                    if (!slot) break;
                 }
-                record = std::move(slots[k]);
+                record = std::move(slot);
+                delivered = k + 1;
+                room.notify_all();
             }
             callbacks.deliver(k, std::move(*record));
         }

@@ -1,9 +1,11 @@
 #include "app/study/run_statistics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <future>
 #include <limits>
+#include <thread>
 
 #include "app/stats/bootstrap.h"
 #include "app/stats/holm.h"
@@ -106,17 +108,24 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
 }
 
 void addPairedStatistics(const StudyDescription& study, StudySummary& summary) {
-    // The runs on threads of their own: each run's numbers depend only on its records and
-    // seed, so the bytes do not depend on the threads.
-    std::vector<std::future<RunStatistics>> pending;
-    for (std::size_t r = 0; r < summary.runs.size(); ++r) {
-        std::vector<std::string> names;
-        for (const ApproachError& e : summary.runs[r].error_deg) names.push_back(e.approach);
-        const std::vector<std::vector<double>>* errors = &summary.runs[r].accepted_errors;
-        pending.push_back(std::async(std::launch::async, [errors, names, seed = study.runs.at(r).seed] {
-            return pairedStatistics(names, *errors, bootstrapSeed(seed));
-        }));
-    }
+    // The runs on as many threads as there are cores, each taking the next run: each run's
+    // numbers depend only on its errors and seed, so the bytes do not depend on the threads,
+    // and no more runs' working copies are alive at once than there are cores.
+    const std::size_t n_runs = summary.runs.size();
+    std::vector<RunStatistics> done(n_runs);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t r; (r = next++) < n_runs;) {
+            std::vector<std::string> names;
+            for (const ApproachError& e : summary.runs[r].error_deg) names.push_back(e.approach);
+            done[r] = pairedStatistics(names, summary.runs[r].accepted_errors, bootstrapSeed(study.runs.at(r).seed));
+        }
+    };
+    const std::size_t workers = std::min<std::size_t>(n_runs, std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::future<void>> pending;
+    for (std::size_t t = 1; t < workers; ++t) pending.push_back(std::async(std::launch::async, work));
+    work();
+    for (std::future<void>& f : pending) f.get();
     for (std::size_t r = 0; r < summary.runs.size(); ++r) {
         RunSummary& s = summary.runs[r];
         const std::vector<std::string> names = [&] {
@@ -124,7 +133,7 @@ void addPairedStatistics(const StudyDescription& study, StudySummary& summary) {
             for (const ApproachError& e : s.error_deg) n.push_back(e.approach);
             return n;
         }();
-        const RunStatistics st = pending[r].get();
+        const RunStatistics& st = done[r];
         for (std::size_t k = 0; k < names.size(); ++k) {
             s.error_deg[k].ci95_lo_deg = st.approaches[k].ci95_lo_deg;
             s.error_deg[k].ci95_hi_deg = st.approaches[k].ci95_hi_deg;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -131,19 +132,15 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
 
     // plan[0, prefix) stay in the file as they are; from there on every candidate is
     // either an earlier record (rewritten) or computed now, in plan order.
-    std::vector<CandidateId> todo;
-    std::vector<size_t> todo_position;  // each todo entry's position in the plan
+    std::vector<std::uint32_t> todo_position;  // the plan positions to compute, in order
     for (size_t p = resumed.prefix; p < plan.size(); ++p)
-        if (!resumed.by_ordinal.count(plan[p].ordinal)) {
-            todo.push_back(plan[p]);
-            todo_position.push_back(p);
-        }
+        if (!resumed.by_ordinal.count(plan[p].ordinal)) todo_position.push_back(static_cast<std::uint32_t>(p));
 
     StudyRunResult result;
     result.read_time = read_time;
     const PhaseClock compute_clock;
     result.planned = static_cast<int>(plan.size());
-    result.reused = static_cast<int>(plan.size() - todo.size());
+    result.reused = static_cast<int>(plan.size() - todo_position.size());
     result.accepted = resumed.prefix_accepted;
     int recorded = resumed.prefix;
 
@@ -173,7 +170,13 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     };
     callbacks.idle = [&] { progress.update(static_cast<int>(written), result.accepted); };
     callbacks.cancelled = [] { return InterruptGuard::signal() != 0; };
-    result.timings = evaluateInOrder(study, todo, options.threads, callbacks);
+    result.timings = evaluateTasksInOrder(
+        study, todo_position.size(), options.threads,
+        [&](CandidateEvaluator& evaluator, size_t k) {
+            const CandidateId& id = plan[todo_position[k]];
+            return evaluator.evaluate(id.run, id.index);
+        },
+        callbacks);
     if (InterruptGuard::signal() == 0 || written == plan.size()) {
         writeEarlierUpTo(plan.size());
     } else {  // interrupted: keep the earlier records still to come (after a gap; --resume reads them)

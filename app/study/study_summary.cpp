@@ -52,7 +52,10 @@ SummaryAccumulator::SummaryAccumulator(const StudyDescription& study, std::size_
         r->lo_max.assign(n_app, kNaN);
         r->hi_max.assign(n_app, kNaN);
         r->zones.assign(n_app, 0);
+        // Reserved whole: no doubling slack, and no holes left in the heap as they grow.
         r->s.accepted_errors.resize(n_app);
+        for (std::vector<double>& e : r->s.accepted_errors)
+            e.reserve(static_cast<std::size_t>(std::max(0, run.candidates)));
         runs_.push_back(std::move(r));
     }
 }
