@@ -80,7 +80,7 @@ StudyManifest makeManifest(const StudyDescription& study, int models, const Shar
     m.shard = shard;
     m.threads = threads;
     m.records = records;
-    m.planned = static_cast<int>(planCandidates(study, shard).size());
+    m.planned = static_cast<int>(PlanView(study, shard).size());
     for (const StudyRun& run : study.runs) m.seeds.push_back(run.seed);
     return m;
 }

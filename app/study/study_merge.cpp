@@ -72,7 +72,7 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
     // candidate order, so the merged file is written a line at a time and the summary made
     // as it goes, in memory that does not grow with the study.
     const StudyDescription study = studyFromManifest(first);
-    const std::vector<CandidateId> plan = planCandidates(study, Shard{});
+    const PlanView plan(study, Shard{});
     std::vector<std::unique_ptr<CandidateReader>> readers(static_cast<size_t>(n));
     std::vector<int> counts(static_cast<size_t>(n), 0);
     for (const auto& [k, i] : by_shard)
@@ -96,7 +96,8 @@ MergeResult mergeShards(const std::vector<std::string>& dirs, const std::string&
     try {
         CandidateAppender out(tmp_path, 0);
         StoredRecord s;
-        for (const CandidateId& id : plan) {
+        for (size_t p = 0; p < plan.size(); ++p) {
+            const CandidateId id = plan[p];
             const int k = id.ordinal % n;
             CandidateReader& reader = *readers[static_cast<size_t>(k)];
             const Shard shard = manifests[by_shard.at(k)].shard;

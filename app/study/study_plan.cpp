@@ -1,5 +1,7 @@
 #include "app/study/study_plan.h"
 
+#include <algorithm>
+
 #include <charconv>
 #include <stdexcept>
 
@@ -49,6 +51,25 @@ std::vector<CandidateId> planCandidates(const StudyDescription& study, const Sha
         for (int j = 0; j < study.runs[r].candidates; ++j, ++ordinal)
             if (shard.owns(ordinal)) out.push_back({r, j, ordinal});
     return out;
+}
+
+PlanView::PlanView(const StudyDescription& study, const Shard& shard) : shard_(shard) {
+    int ordinal = 0;
+    for (const StudyRun& r : study.runs) {
+        run_start_.push_back(ordinal);
+        ordinal += r.candidates;
+    }
+    run_start_.push_back(ordinal);
+    // The shard owns the ordinals K, K + N, K + 2N, ... below the total.
+    size_ = ordinal > shard.index ? static_cast<std::size_t>((ordinal - shard.index - 1) / shard.count + 1) : 0;
+}
+
+CandidateId PlanView::operator[](std::size_t p) const {
+    const int ordinal = shard_.index + static_cast<int>(p) * shard_.count;
+    // The run: the last whose first ordinal is at most this one.
+    const auto next = std::upper_bound(run_start_.begin(), run_start_.end() - 1, ordinal);
+    const int run = static_cast<int>(next - run_start_.begin()) - 1;
+    return {run, ordinal - run_start_[static_cast<std::size_t>(run)], ordinal};
 }
 
 }  // namespace ankle

@@ -6,6 +6,7 @@
 // shards' records by ordinal gives the unsharded file.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,20 @@ void overrideCandidateCount(StudyDescription& study, int models);
 
 int totalCandidates(const StudyDescription& study);
 int ordinalOf(const StudyDescription& study, int run, int index);
+
+// planCandidates(study, shard) without holding it: position p's candidate is computed, so
+// a study of any size plans in constant memory. Copies what it needs of `study`.
+class PlanView {
+public:
+    PlanView(const StudyDescription& study, const Shard& shard);
+    std::size_t size() const { return size_; }
+    CandidateId operator[](std::size_t p) const;
+
+private:
+    std::vector<int> run_start_;  // the ordinal of each run's first candidate, then the total
+    Shard shard_;
+    std::size_t size_ = 0;
+};
 
 // The shard's candidates in ordinal order.
 std::vector<CandidateId> planCandidates(const StudyDescription& study, const Shard& shard);

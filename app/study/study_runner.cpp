@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "app/common/directory_lock.h"
@@ -37,7 +38,7 @@ struct Resumed {
 };
 
 Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options, const StudyManifest& manifest,
-                   const std::vector<CandidateId>& plan, SummaryAccumulator& summary) {
+                   const PlanView& plan, SummaryAccumulator* summary) {
     Resumed out;
     const std::string manifest_path = join(options.out_dir, study_files::kManifest);
     if (!std::filesystem::exists(manifest_path)) return out;  // nothing to resume: start afresh
@@ -68,7 +69,7 @@ Resumed resumeFrom(const StudyDescription& study, const StudyRunOptions& options
             ++out.prefix;
             out.prefix_bytes = bytes;
             out.prefix_accepted += s.record.accepted;
-            summary.add(s.record);
+            if (summary) summary->add(s.record);
         } else {
             in_order = false;
             out.by_ordinal.emplace(ordinal, std::move(s));
@@ -112,7 +113,7 @@ void writeStudyOutputs(const StudyDescription& study, const std::vector<Candidat
 StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     if (options.models > 0) overrideCandidateCount(study, options.models);
-    const std::vector<CandidateId> plan = planCandidates(study, options.shard);
+    const PlanView plan(study, options.shard);
     StudyManifest manifest = makeManifest(study, options.models, options.shard, options.threads, options.records);
 
     makeDirectories(options.out_dir);
@@ -121,10 +122,12 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     removeFinalOutputs(options.out_dir);
     // The summary is made as the records come, in plan order: nothing per candidate is held
     // but its errors (SummaryAccumulator), so memory does not grow with the study.
-    SummaryAccumulator summary(study);
+    // A shard is not summarized (merge does that): nothing to accumulate.
+    std::unique_ptr<SummaryAccumulator> summary;
+    if (options.shard.whole()) summary = std::make_unique<SummaryAccumulator>(study);
     Resumed resumed;
     const PhaseClock read_clock;
-    if (options.resume) resumed = resumeFrom(study, options, manifest, plan, summary);
+    if (options.resume) resumed = resumeFrom(study, options, manifest, plan, summary.get());
     const PhaseTime read_time = read_clock.elapsed();
     if (resumed.truncated_tail && options.progress)
         std::fprintf(stderr, "resume: ignoring the unfinished last line of %s\n", study_files::kCandidates);
@@ -132,15 +135,20 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
 
     // plan[0, prefix) stay in the file as they are; from there on every candidate is
     // either an earlier record (rewritten) or computed now, in plan order.
-    std::vector<std::uint32_t> todo_position;  // the plan positions to compute, in order
-    for (size_t p = resumed.prefix; p < plan.size(); ++p)
-        if (!resumed.by_ordinal.count(plan[p].ordinal)) todo_position.push_back(static_cast<std::uint32_t>(p));
+    // The plan positions to compute, in order: all from the prefix on unless earlier records
+    // lie beyond it (then listed, so that a fresh study holds nothing per candidate).
+    std::vector<std::uint32_t> listed;
+    if (!resumed.by_ordinal.empty())
+        for (size_t p = resumed.prefix; p < plan.size(); ++p)
+            if (!resumed.by_ordinal.count(plan[p].ordinal)) listed.push_back(static_cast<std::uint32_t>(p));
+    const size_t todo_count = resumed.by_ordinal.empty() ? plan.size() - resumed.prefix : listed.size();
+    auto todoPosition = [&](size_t k) { return listed.empty() ? resumed.prefix + k : size_t{listed[k]}; };
 
     StudyRunResult result;
     result.read_time = read_time;
     const PhaseClock compute_clock;
     result.planned = static_cast<int>(plan.size());
-    result.reused = static_cast<int>(plan.size() - todo_position.size());
+    result.reused = static_cast<int>(plan.size() - todo_count);
     result.accepted = resumed.prefix_accepted;
     int recorded = resumed.prefix;
 
@@ -152,28 +160,28 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
             auto s = resumed.by_ordinal.find(plan[written].ordinal);
             out.append(s->second.line);
             result.accepted += s->second.record.accepted;
-            summary.add(s->second.record);
+            if (summary) summary->add(s->second.record);
             resumed.by_ordinal.erase(s);
             ++recorded;
         }
     };
     ParallelCallbacks callbacks;
     callbacks.deliver = [&](size_t k, CandidateRecord&& record) {
-        writeEarlierUpTo(todo_position[k]);
+        writeEarlierUpTo(todoPosition(k));
         out.append(recordJsonLine(study, record, options.records));
         ++written;
         ++recorded;
         ++result.computed;
         result.accepted += record.accepted;
-        summary.add(record);
+        if (summary) summary->add(record);
         progress.update(static_cast<int>(written), result.accepted);
     };
     callbacks.idle = [&] { progress.update(static_cast<int>(written), result.accepted); };
     callbacks.cancelled = [] { return InterruptGuard::signal() != 0; };
     result.timings = evaluateTasksInOrder(
-        study, todo_position.size(), options.threads,
+        study, todo_count, options.threads,
         [&](CandidateEvaluator& evaluator, size_t k) {
-            const CandidateId& id = plan[todo_position[k]];
+            const CandidateId id = plan[todoPosition(k)];
             return evaluator.evaluate(id.run, id.index);
         },
         callbacks);
@@ -202,7 +210,7 @@ StudyRunResult runStudy(StudyDescription study, const StudyRunOptions& options) 
     writeFileAtomically(join(options.out_dir, study_files::kManifest), manifestJson(manifest));
     if (options.shard.whole()) {
         const PhaseClock outputs_clock;
-        writeStudyOutputs(study, summary, options.out_dir, options.report);
+        writeStudyOutputs(study, *summary, options.out_dir, options.report);
         result.outputs_time = outputs_clock.elapsed();
         result.summarized = true;
     }
