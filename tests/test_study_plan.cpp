@@ -55,6 +55,23 @@ TEST(StudyPlan, ShardsPartitionTheCandidates) {
     EXPECT_EQ(seen.size(), 7u);
 }
 
+// The computed plan is the listed one, position by position, for any share (and a run of
+// no candidates in between).
+TEST(StudyPlan, AViewIsTheListedPlan) {
+    StudyDescription study = threeRuns();
+    study.runs[1].candidates = 0;
+    for (const Shard shard : {Shard{}, Shard{0, 3}, Shard{2, 3}, Shard{4, 7}, Shard{9, 10}}) {
+        const std::vector<CandidateId> listed = planCandidates(study, shard);
+        const PlanView view(study, shard);
+        ASSERT_EQ(view.size(), listed.size()) << shard.str();
+        for (std::size_t p = 0; p < listed.size(); ++p) {
+            EXPECT_EQ(view[p].run, listed[p].run);
+            EXPECT_EQ(view[p].index, listed[p].index);
+            EXPECT_EQ(view[p].ordinal, listed[p].ordinal);
+        }
+    }
+}
+
 TEST(StudyPlan, OverridesTheCandidateCount) {
     StudyDescription s = threeRuns();
     overrideCandidateCount(s, 9);
