@@ -372,10 +372,10 @@ TEST(StudyRecords, CompactAndFullRecordsReadBackExactly) {
                 EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
                 EXPECT_EQ(back.error_deg, r.error_deg);
                 EXPECT_EQ(back.error_range_deg, r.error_range_deg);
-                EXPECT_EQ(back.reference_zone.exists, r.reference_zone.exists);
+                EXPECT_EQ(back.reference_zone.wide(), r.reference_zone.wide());
                 ASSERT_EQ(back.approaches.size(), r.approaches.size());
                 for (size_t k = 0; k < r.approach_zone.size(); ++k)
-                    EXPECT_EQ(back.approach_zone.at(k).exists, r.approach_zone[k].exists);
+                    EXPECT_EQ(back.approach_zone.at(k).wide(), r.approach_zone[k].wide());
                 EXPECT_EQ(back.solves, r.solves);
                 for (size_t i = 0; i < r.model.ligaments.size(); ++i) {
                     EXPECT_EQ(back.model.ligaments[i].origin.point_mm, r.model.ligaments[i].origin.point_mm);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace ankle::stats {
 
@@ -29,17 +30,17 @@ std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<do
     std::vector<std::vector<double>> out(k, std::vector<double>(static_cast<std::size_t>(std::max(resamples, 0))));
     if (k == 0 || columns[0].empty()) return out;
     const std::size_t n = columns[0].size();
-    // Row-major copy, so one drawn row touches one cache line for every column.
-    std::vector<double> rows(n * k);
-    for (std::size_t c = 0; c < k; ++c)
-        for (std::size_t i = 0; i < n; ++i) rows[i * k + c] = columns[c].at(i);
+    // The columns as they are, no copy: a study's summary then holds each candidate's errors
+    // once, whatever its size (the runs' statistics run side by side).
+    for (const std::vector<double>& column : columns)
+        if (column.size() < n) throw std::out_of_range("bootstrapMeans: a column shorter than the first");
     SplitMix64 rng(seed);
     std::vector<double> sum(k);
     for (int b = 0; b < resamples; ++b) {
         std::fill(sum.begin(), sum.end(), 0.0);
         for (std::size_t i = 0; i < n; ++i) {
-            const double* row = &rows[boundedIndex(rng(), n) * k];
-            for (std::size_t c = 0; c < k; ++c) sum[c] += row[c];
+            const std::size_t drawn = boundedIndex(rng(), n);
+            for (std::size_t c = 0; c < k; ++c) sum[c] += columns[c][drawn];
         }
         for (std::size_t c = 0; c < k; ++c) out[c][b] = sum[c] / static_cast<double>(n);
     }

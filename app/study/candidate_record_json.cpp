@@ -105,14 +105,6 @@ void writeZone(JsonWriter& w, const ZoneBounds& z, bool free_joint) {
     w.endObject();
 }
 
-// Whether a zone is more than its rest point, as readZone() decides it: a compact record
-// writes only those (a unique rest is its own zone, and the summary counts only real ones).
-bool hasZone(const ZoneBounds& z) {
-    for (size_t k = 0; k < z.lo.size() && k < z.hi.size(); ++k)
-        if (z.hi[k] > z.lo[k]) return true;
-    return false;
-}
-
 ZoneBounds readZone(const JsonValue* v, bool free_joint) {
     ZoneBounds z;
     if (!v || v->isNull()) return z;
@@ -211,7 +203,7 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.null();
     }
     const bool free_joint = study.base.joint.type == JointType::Free;
-    if (full || hasZone(r.reference_zone)) {
+    if (full || r.reference_zone.wide()) {
         w.key("neutral_zone");
         writeZone(w, r.reference_zone, free_joint);
     }
@@ -251,7 +243,7 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
             writeRest(w, k < r.approach_rest.size() ? r.approach_rest[k] : std::vector<double>{}, free_joint);
         }
         const ZoneBounds zone = k < r.approach_zone.size() ? r.approach_zone[k] : ZoneBounds{};
-        if (full || hasZone(zone)) {
+        if (full || zone.wide()) {
             w.key("neutral_zone");
             writeZone(w, zone, free_joint);
         }

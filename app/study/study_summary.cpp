@@ -86,7 +86,9 @@ void SummaryAccumulator::add(const CandidateRecord& c) {
         r.prestrain_sum[i] += pct;
         r.prestrain_max[i] = maxOf(r.prestrain_max[i], pct);
     }
-    s.reference_zones += c.reference_zone.exists;
+    // Zones by their width, as a record read back has them (ZoneBounds::wide), so that a
+    // resumed or merged study counts what a fresh one does.
+    s.reference_zones += c.reference_zone.wide();
     for (std::size_t k = 0; k < n_app; ++k) {
         const double e = c.error_deg.at(k);
         r.error_sum[k] += e;
@@ -98,7 +100,7 @@ void SummaryAccumulator::add(const CandidateRecord& c) {
         r.hi_sum[k] += hi;
         r.lo_max[k] = maxOf(r.lo_max[k], lo);
         r.hi_max[k] = maxOf(r.hi_max[k], hi);
-        r.zones[k] += k < c.approach_zone.size() && c.approach_zone[k].exists;
+        r.zones[k] += k < c.approach_zone.size() && c.approach_zone[k].wide();
         s.accepted_errors[k].push_back(e);
     }
     if (ordinal % r.stride != 0) return;

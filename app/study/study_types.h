@@ -30,6 +30,14 @@ struct ZoneBounds {
     bool exists = false;
     std::vector<double> lo, hi;
     double width(size_t coordinate) const { return coordinate < lo.size() ? hi[coordinate] - lo[coordinate] : 0; }
+    // Whether some coordinate's range has width: what the records keep as a zone and the
+    // summary counts (a zone found but bounded to its rest point in every coordinate is
+    // its rest, and reads back from a record as such).
+    bool wide() const {
+        for (size_t k = 0; k < lo.size() && k < hi.size(); ++k)
+            if (hi[k] > lo[k]) return true;
+        return false;
+    }
 };
 
 // A response curve: Δθ [deg] from the variant's own rest location at each load step.
