@@ -47,8 +47,10 @@ struct TempDir {
     ~TempDir() { fs::remove_all(path); }
 };
 
-StudyRunResult runInto(const StudyDescription& study, const fs::path& dir, int models, bool report) {
+StudyRunResult runInto(const StudyDescription& study, const fs::path& dir, int models, bool report,
+                       RecordDetail records = RecordDetail::Compact) {
     StudyRunOptions o;
+    o.records = records;
     o.out_dir = dir.string();
     o.models = models;
     o.threads = 2;
@@ -62,13 +64,15 @@ const ModelTextLoader kEmbedded = [](const std::string&) { return ModelText{defa
 // --- The regression: the same bytes as before the approaches were declared -----------
 
 const fs::path kBefore = kSource / "tests/data/table1_models2";  // see its README.md
+// Its records are full ones (version 1 of the records, which --records full still writes
+// byte for byte); the summary is the same for either detail.
 
 TEST(DeclaredApproaches, Table1GivesTheBytesOfBefore) {
     const StudyDescription study = readDefaultStudy();
     EXPECT_NE(study.study_xml.find("<approach name=\"random\" random=\"eq2\" count=\"3\"/>"), std::string::npos)
         << "the embedded study_table1.xml should declare its approaches";
     TempDir tmp;
-    runInto(study, tmp.path, 2, false);
+    runInto(study, tmp.path, 2, false, RecordDetail::Full);
     EXPECT_TRUE(slurp(tmp.path / "candidates.jsonl") == slurp(kBefore / "candidates.jsonl"));
     EXPECT_TRUE(slurp(tmp.path / "summary.json") == slurp(kBefore / "summary.json"));
 }
@@ -89,7 +93,7 @@ TEST(DeclaredApproaches, TheOldFormReadsAsThePapersFive) {
     const std::vector<double> l0 = {10, 20, 30, 40, 50, 60};
     EXPECT_EQ(approachSlackLengths(none, 2, 7, l0), approachSlackLengths(declared, 2, 7, l0));
     TempDir tmp;
-    runInto(old, tmp.path, 2, false);
+    runInto(old, tmp.path, 2, false, RecordDetail::Full);
     EXPECT_TRUE(slurp(tmp.path / "candidates.jsonl") == slurp(kBefore / "candidates.jsonl"));
     EXPECT_TRUE(slurp(tmp.path / "summary.json") == slurp(kBefore / "summary.json"));
 }
