@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace ankle::stats {
 
@@ -28,27 +29,28 @@ namespace {
 // One resample's column sums, K columns at once in registers: each column is summed in row
 // order (so the bits are those of the plain loop), and the K sums are independent chains the
 // processor runs side by side. The row draws are the same SplitMix64 sequence either way.
-// `draws` rows out of n.
+// `draws` rows out of n. The columns are read where they are, not copied: a study's summary
+// then holds each candidate's errors once, whatever its size.
 template <std::size_t K>
-void resampleSums(const double* rows, std::size_t n, std::size_t draws, SplitMix64& rng, double* sums) {
+void resampleSums(const double* const* cols, std::size_t n, std::size_t draws, SplitMix64& rng, double* sums) {
     double acc[K] = {};
     for (std::size_t i = 0; i < draws; ++i) {
-        const double* row = rows + boundedIndex(rng(), n) * K;
-        for (std::size_t c = 0; c < K; ++c) acc[c] += row[c];
+        const std::size_t row = boundedIndex(rng(), n);
+        for (std::size_t c = 0; c < K; ++c) acc[c] += cols[c][row];
     }
     for (std::size_t c = 0; c < K; ++c) sums[c] = acc[c];
 }
 
-void resampleSumsAnyK(const double* rows, std::size_t n, std::size_t draws, std::size_t k, SplitMix64& rng,
+void resampleSumsAnyK(const double* const* cols, std::size_t n, std::size_t draws, std::size_t k, SplitMix64& rng,
                       double* sums) {
     std::fill(sums, sums + k, 0.0);
     for (std::size_t i = 0; i < draws; ++i) {
-        const double* row = rows + boundedIndex(rng(), n) * k;
-        for (std::size_t c = 0; c < k; ++c) sums[c] += row[c];
+        const std::size_t row = boundedIndex(rng(), n);
+        for (std::size_t c = 0; c < k; ++c) sums[c] += cols[c][row];
     }
 }
 
-using SumsFn = void (*)(const double*, std::size_t, std::size_t, SplitMix64&, double*);
+using SumsFn = void (*)(const double* const*, std::size_t, std::size_t, SplitMix64&, double*);
 
 SumsFn sumsFor(std::size_t k) {
     switch (k) {
@@ -72,16 +74,16 @@ std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<do
     std::vector<std::vector<double>> out(k, std::vector<double>(static_cast<std::size_t>(std::max(resamples, 0))));
     if (k == 0 || columns[0].empty()) return out;
     const std::size_t n = columns[0].size();
+    for (const std::vector<double>& column : columns)
+        if (column.size() < n) throw std::out_of_range("bootstrapMeans: a column shorter than the first");
     const bool rescaled = max_rows > 0 && n > max_rows;
     const std::size_t draws = rescaled ? max_rows : n;
-    // Row-major copy, so one drawn row touches one cache line for every column.
-    std::vector<double> rows(n * k);
-    for (std::size_t c = 0; c < k; ++c)
-        for (std::size_t i = 0; i < n; ++i) rows[i * k + c] = columns[c].at(i);
+    std::vector<const double*> cols(k);
+    for (std::size_t c = 0; c < k; ++c) cols[c] = columns[c].data();
     std::vector<double> mean(k, 0.0);
     if (rescaled)
         for (std::size_t c = 0; c < k; ++c) {
-            for (double x : columns[c]) mean[c] += x;
+            for (std::size_t i = 0; i < n; ++i) mean[c] += columns[c][i];
             mean[c] /= static_cast<double>(n);
         }
     const double scale = rescaled ? std::sqrt(static_cast<double>(draws) / static_cast<double>(n)) : 1.0;
@@ -89,8 +91,8 @@ std::vector<std::vector<double>> bootstrapMeans(const std::vector<std::vector<do
     const SumsFn fixed = sumsFor(k);
     std::vector<double> sum(k);
     for (int b = 0; b < resamples; ++b) {
-        if (fixed) fixed(rows.data(), n, draws, rng, sum.data());
-        else resampleSumsAnyK(rows.data(), n, draws, k, rng, sum.data());
+        if (fixed) fixed(cols.data(), n, draws, rng, sum.data());
+        else resampleSumsAnyK(cols.data(), n, draws, k, rng, sum.data());
         for (std::size_t c = 0; c < k; ++c) {
             const double m = sum[c] / static_cast<double>(draws);
             out[c][b] = rescaled ? mean[c] + scale * (m - mean[c]) : m;

@@ -144,9 +144,9 @@ std::string precisionJson(const StudyDescription& study, const PrecisionResult& 
 }
 
 void writeFinalOutputs(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
-                       const std::string& dir) {
+                       const std::string& dir, RecordDetail records) {
     std::ostringstream lines;
-    for (const CandidateRecord& c : result.records) lines << recordJsonLine(study, c) << '\n';
+    for (const CandidateRecord& c : result.records) lines << recordJsonLine(study, c, records) << '\n';
     writeFileAtomically(dir + "/" + study_files::kCandidates, lines.str());
     writeFileAtomically(dir + "/precision.json", precisionJson(study, result, target));
     writeStudyOutputs(study, result.records, dir, true);
@@ -162,14 +162,14 @@ PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget
 }
 
 PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& target, int threads, bool progress,
-                               const std::string& dir, bool resume) {
+                               const std::string& dir, bool resume, RecordDetail records) {
     makeDirectories(dir);
     const DirectoryLock lock(dir);
     const InterruptGuard interrupt_guard;
     removeFinalOutputs(dir);
     std::error_code ec;
     std::filesystem::remove(dir + "/precision.json", ec);
-    StudyManifest manifest = makeManifest(study, 0, Shard{}, threads);
+    StudyManifest manifest = makeManifest(study, 0, Shard{}, threads, records);
     manifest.precision_deg = target.half_width_deg;
     manifest.precision_max_models = target.max_models;
     manifest.planned = 0;  // the rule decides
@@ -188,6 +188,9 @@ PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& t
                                                 std::to_string(old.precision_max_models)
                                           : ", not a precision study") +
                                      "); not resuming into it");
+        if (old.records != records)
+            throw std::runtime_error(dir + " holds " + std::string(recordDetailName(old.records)) +
+                                     " records; resume it with --records " + recordDetailName(old.records));
         // Indices up to the target's maximum are the study's, whatever the description's counts.
         StudyDescription widest = study;
         overrideCandidateCount(widest, target.max_models);
@@ -211,7 +214,7 @@ PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& t
         std::vector<RunPrecision> state;
         const bool complete = samplePerRun(
             study, target, threads, progress, per_run, state,
-            [&](const CandidateRecord& c) { appender.append(recordJsonLine(study, c)); },
+            [&](const CandidateRecord& c) { appender.append(recordJsonLine(study, c, records)); },
             [] { return InterruptGuard::signal() != 0; });
         appender.close();
         if (!complete) {
@@ -220,7 +223,7 @@ PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& t
         }
         out.result = collect(study, per_run, state);
     }
-    writeFinalOutputs(study, out.result, target, dir);
+    writeFinalOutputs(study, out.result, target, dir, records);
     manifest.finished = true;
     manifest.planned = static_cast<int>(out.result.records.size());
     writeFileAtomically(manifest_path, manifestJson(manifest));
@@ -228,13 +231,13 @@ PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& t
 }
 
 void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
-                         const std::string& dir) {
+                         const std::string& dir, RecordDetail records) {
     makeDirectories(dir);
     const DirectoryLock lock(dir);
     removeFinalOutputs(dir);
     std::error_code ec;
     std::filesystem::remove(dir + "/" + study_files::kManifest, ec);
-    writeFinalOutputs(study, result, target, dir);
+    writeFinalOutputs(study, result, target, dir, records);
 }
 
 }  // namespace ankle

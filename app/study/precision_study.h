@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/candidate_record_json.h"
 #include "app/study/run_statistics.h"
 #include "app/study/study_types.h"
 
@@ -46,7 +47,7 @@ PrecisionResult sampleToPrecision(StudyDescription& study, const PrecisionTarget
 // study.json is removed: the records were not kept as they came, so there is nothing to
 // resume).
 void writePrecisionStudy(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target,
-                         const std::string& dir);
+                         const std::string& dir, RecordDetail records = RecordDetail::Compact);
 
 // The command's precision study, resumable: in `dir` (locked throughout) a study.json with
 // the target, and candidates.jsonl appended and flushed as each record comes, so that an
@@ -61,6 +62,6 @@ struct PrecisionRun {
     int interrupted_by = 0;  // the signal, when stopped early (nothing final written)
 };
 PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& target, int threads, bool progress,
-                               const std::string& dir, bool resume);
+                               const std::string& dir, bool resume, RecordDetail records = RecordDetail::Compact);
 
 }  // namespace ankle

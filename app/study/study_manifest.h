@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/candidate_record_json.h"
 #include "app/study/study_plan.h"
 #include "app/study/study_types.h"
 
@@ -29,12 +30,16 @@ struct StudyManifest {
     // (and then not written, so an ordinary manifest keeps its bytes).
     double precision_deg = 0;
     int precision_max_models = 0;
+    // How much candidates.jsonl keeps of each record. A manifest of version 1 (before the
+    // compact records) reads as Full: its records are the full ones, byte for byte.
+    RecordDetail records = RecordDetail::Compact;
 };
 
 // `study` as read, with --models (`models` > 0) applied; throws std::invalid_argument if
 // it was changed otherwise after reading (its texts would rebuild another study on resume
 // or merge).
-StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads);
+StudyManifest makeManifest(const StudyDescription& study, int models, const Shard& shard, int threads,
+                           RecordDetail records = RecordDetail::Compact);
 std::string manifestJson(const StudyManifest& manifest);
 // Throws std::runtime_error naming `path` if it is missing or not a manifest.
 StudyManifest readManifest(const std::string& path);
@@ -43,7 +48,7 @@ StudyManifest readManifest(const std::string& path);
 StudyDescription studyFromManifest(const StudyManifest& manifest);
 
 // Whether two manifests describe the same study with the same candidates (inputs and
-// --models, the precision target); threads, shard and progress may differ.
+// --models, the precision target); threads, shard, progress and the records' detail may differ.
 bool sameStudy(const StudyManifest& a, const StudyManifest& b);
 
 }  // namespace ankle

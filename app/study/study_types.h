@@ -30,6 +30,14 @@ struct ZoneBounds {
     bool exists = false;
     std::vector<double> lo, hi;
     double width(size_t coordinate) const { return coordinate < lo.size() ? hi[coordinate] - lo[coordinate] : 0; }
+    // Whether some coordinate's range has width: what the records keep as a zone and the
+    // summary counts (a zone found but bounded to its rest point in every coordinate is
+    // its rest, and reads back from a record as such).
+    bool wide() const {
+        for (size_t k = 0; k < lo.size() && k < hi.size(); ++k)
+            if (hi[k] > lo[k]) return true;
+        return false;
+    }
 };
 
 // A response curve: Δθ [deg] from the variant's own rest location at each load step.
@@ -118,6 +126,10 @@ struct RunSummary {
     std::vector<PairComparison> comparisons;              // every pair (a before b in error_deg's order)
     int reference_zones = 0;                              // accepted candidates whose reference rest has a neutral zone
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
+    // accepted_errors[k][i]: approach k's error on the run's i-th accepted candidate (in
+    // candidate order), what the paired statistics and the report's error figures need of
+    // each candidate (not in summary.json).
+    std::vector<std::vector<double>> accepted_errors;
 };
 
 struct StudySummary {
