@@ -42,14 +42,9 @@ void printReportBreakdown(const StudyDescription& study, const std::vector<Candi
     const PhaseTime summary_time = summary_clock.elapsed();
     summary.base_response = baseModelResponse(study);
     summary.moments_Nm = loadMoments_Nm(study);
-    std::vector<const CandidateRecord*> by_run;
-    for (const CandidateRecord& r : records) by_run.push_back(&r);
-    std::sort(by_run.begin(), by_run.end(), [](const CandidateRecord* a, const CandidateRecord* b) {
-        return a->run != b->run ? a->run < b->run : a->index < b->index;
-    });
     StudySummary again = summary;
     const PhaseClock statistics_clock;
-    addPairedStatistics(study, by_run, again);
+    addPairedStatistics(study, again);
     const PhaseTime statistics_time = statistics_clock.elapsed();
     std::printf("  summary             %8.3f s wall, %.3f s cpu; of which paired statistics %.3f s wall, %.3f s cpu\n",
                 summary_time.wall_s, summary_time.cpu_s, statistics_time.wall_s, statistics_time.cpu_s);
