@@ -14,6 +14,8 @@ add_library(ankle_app
   response_table.cpp
   model_source.cpp
   solve_command.cpp
+  curve_csv.cpp
+  calibrate_command.cpp
 )
 # The prestrain study (issue 3): generation, evaluation, records, summary, runner.
 target_sources(ankle_app PRIVATE

@@ -15,5 +15,6 @@ void addStudyCommand(CLI::App& app, CommandResult& result);
 void addMergeCommand(CLI::App& app, CommandResult& result);
 void addBenchStudyCommand(CLI::App& app, CommandResult& result);
 void addSensitivityCommand(CLI::App& app, CommandResult& result);
+void addCalibrateCommand(CLI::App& app, CommandResult& result);
 
 }  // namespace ankle

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     ankle::addMergeCommand(app, result);
     ankle::addBenchStudyCommand(app, result);
     ankle::addSensitivityCommand(app, result);
+    ankle::addCalibrateCommand(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@ add_library(ankle_model
   neutral_zone.cpp
   rest_location.cpp
   rest_strain.cpp
+  calibration.cpp
 )
 target_include_directories(ankle_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/ankle_prestrain> ${Simbody_INCLUDE_DIR})
 target_link_libraries(ankle_model PUBLIC ankle_description ${Simbody_LIBRARIES} Eigen3::Eigen PkgConfig::IPOPT)

@@ -142,6 +142,11 @@ private:
 
 }  // namespace
 
+std::mutex& ipoptLinearSolverMutex() {
+    static std::mutex mumps;
+    return mumps;
+}
+
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
     IpoptOutcome out;
@@ -165,10 +170,8 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
     Ipopt::SmartPtr<AnchoredEnergyNlp> nlp = new AnchoredEnergyNlp(loads, start, sweep_moment_Nm);
     Ipopt::ApplicationReturnStatus status;
     {
-        // Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state:
-        // two threads inside it at once abort the program. Ipopt is the rare path.
-        static std::mutex mumps;
-        const std::lock_guard<std::mutex> lock(mumps);
+        // Ipopt is the rare path: serialising it costs little.
+        const std::lock_guard<std::mutex> lock(ipoptLinearSolverMutex());
         status = app->OptimizeTNLP(nlp);
     }
     out.pose = nlp->final_pose;

@@ -73,6 +73,8 @@ public:
     const CentralElement& ligament(int i) const { return elements_[i]; }
     // Re-prestrain: set ligament i's slack length [mm].
     void setSlackLength(int i, double slack_mm) { elements_[i].slack_mm = slack_mm; }
+    // Set ligament i's law (new parameter values: calibration).
+    void setLigamentLaw(int i, const LigamentLaw& law) { elements_[i].law = law; }
 
     // The external load at sweep moment M [N·m]: moment [N·mm] and force [N] in the fixed frame.
     Vector6 externalWrench(double sweep_moment_Nm) const;

@@ -15,6 +15,7 @@ ankle_test(test_joint_forces test_joint_forces.cpp)
 ankle_test(test_statics test_statics.cpp)
 ankle_test(test_neutral_zone test_neutral_zone.cpp)
 ankle_test(test_rest_strain test_rest_strain.cpp)
+ankle_test(test_calibration test_calibration.cpp)
 ankle_test(test_response_table test_response_table.cpp)
 ankle_test(test_study_report test_study_report.cpp)
 ankle_test(test_fan_statistics test_fan_statistics.cpp)
@@ -45,6 +46,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_statistics
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_statistics.py --ankle $<TARGET_FILE:ankle>)
   set_tests_properties(cli_statistics PROPERTIES TIMEOUT 600)
+  add_test(NAME cli_calibrate
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_calibrate.py --ankle $<TARGET_FILE:ankle>
+                   --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
+  set_tests_properties(cli_calibrate PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "python3 not found: the command-line tests (cli_invalid_inputs, cli_solver_failures, cli_study_interrupt) are not run")
 endif()

@@ -92,7 +92,7 @@ def check_refusal(ankle, case, args, file_shown, line, fragment, expected_exit, 
         fail(case, f"took {elapsed:.1f} s to refuse (more than {QUICK_S:.0f} s)")
 
 
-def corpus_cases(ankle, corpus, tmp):
+def corpus_cases(ankle, corpus, model, tmp):
     rows = read_table(os.path.join(corpus, "expected.tsv"))
     # File "-": a command-line case that reads no file of the corpus.
     listed = {r["file"] for r in rows if r["file"] != "-"}
@@ -108,7 +108,7 @@ def corpus_cases(ankle, corpus, tmp):
         case = r["file"] if r["file"] != "-" else r["command"]
         # The output directory's parent does not exist either: nothing may be created.
         out = os.path.join(tmp, f"out_{number}", "results")
-        args = [a.format(file=path, out=out) for a in shlex.split(r["command"])]
+        args = [a.format(file=path, out=out, model=model) for a in shlex.split(r["command"])]
         # "OTHER:LINE": the message names another file of the corpus (a study's base model).
         shown, line = path, r["line"]
         if ":" in line:
@@ -193,7 +193,7 @@ def main():
     tmp = tempfile.mkdtemp(prefix="ankle_cli_invalid_")
     try:
         positive_control(ankle, os.path.abspath(a.model), tmp)
-        n = corpus_cases(ankle, os.path.abspath(a.corpus), tmp)
+        n = corpus_cases(ankle, os.path.abspath(a.corpus), os.path.abspath(a.model), tmp)
         n += special_cases(ankle, os.path.abspath(a.model), tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

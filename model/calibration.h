@@ -1,0 +1,137 @@
+// Calibration: the model's parameters fitted to a reference response curve, Δθ(M) at some
+// of its load steps, by least squares (Ipopt, bounds on every parameter).
+//
+// The curve's gradient is exact by the implicit function theorem at each solved step:
+// Q(u, p) = 0 gives du/dp = K⁻¹ ∂Q/∂p, K = −∂Q/∂u the statics' stiffness
+// (model/generalized_loads.h). ∂Q/∂p is the ligament's line of action times ∂T/∂p: for a
+// slack length ∂T/∂l_s = −(dT/dl)·l/l_s in closed form (every registered law is a function
+// of the strain l/l_s − 1 only); for a law parameter (A, B, ...) ∂T/∂p is a central
+// difference of the scalar law at the ligament's length (relative step 1e-6), everything
+// else staying exact. Δθ is relative to the rest, which moves with p too: a loaded rest
+// (K positive definite) follows the same IFT; an unloaded rest (a neutral zone, or the
+// strain-free rest where every cable is just at slack) has a singular K and is placed by
+// the rest rule of model/neutral_zone.h, so its sensitivity is a central difference of
+// that rule (solveRest with p ± h, h = 1e-6 × |p|) — the one place the IFT cannot apply.
+//
+// Starts (deterministic): the model's own values, then, only if the fit before did not
+// converge, each parameter a quarter of the way from its start to its lower bound, then a
+// quarter of the way to its upper bound. The best point of those tried is returned.
+//
+// Ipopt is called with the shared linear-solver mutex (model/ipopt_statics.h) held,
+// released while the callbacks solve the statics (which may take it themselves): no
+// global state, and a calibration per thread runs in parallel with the others.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "description/description.h"
+
+namespace ankle {
+
+// One point of a reference curve: Δθ [deg] from the rest at sweep moment M [N·m], in the
+// convention of `ankle solve`'s response.csv `dtheta_deg` column.
+struct CurvePoint {
+    double moment_Nm = 0;
+    double dtheta_deg = 0;
+};
+
+// A parameter to fit: a ligament's slack length (`name` == "slack", in mm) or a parameter
+// of its law by the law's name for it ("A", "B", "stiffness", ...).
+struct FitParameter {
+    std::string name;
+    int ligament = 0;  // index in ModelDescription::ligaments
+
+    bool isSlack() const { return name == "slack"; }
+};
+
+// Every ligament's slack length, in the model's order: `--fit slack`.
+std::vector<FitParameter> slackParameters(const ModelDescription& model);
+
+// A `--fit` list: comma-separated names, each `slack` or a law parameter's name (every
+// ligament whose law has it) or `LIGAMENT.NAME` (that ligament's). Duplicates are merged,
+// the order is the ligaments', then the list's. Throws std::invalid_argument with a
+// one-line message naming what is unknown.
+std::vector<FitParameter> parseFitParameters(const ModelDescription& model, const std::string& list);
+
+struct CalibrationSettings {
+    // Bounds: a slack length in [lower, upper] × its start; a law parameter in
+    // [law_lower, law_upper] × its start, within its range in the law's spec.
+    double slack_lower_factor = 0.85;
+    double slack_upper_factor = 1.15;
+    double law_lower_factor = 0.5;
+    double law_upper_factor = 2.0;
+    int max_starts = 3;        // of the deterministic starts above
+    int max_iterations = 60;   // Ipopt's, per start
+    double tolerance = 1e-10;  // Ipopt's tol (its acceptable_tol is 100× this)
+};
+
+struct CalibratedParameter {
+    std::string name;      // "slack", "A", ...
+    std::string ligament;  // the ligament's name
+    std::string unit;      // "mm", "N", "-"
+    double start = 0;
+    double value = 0;  // fitted
+    double lower = 0, upper = 0;
+    double standard_error = 0;  // √(σ² (JᵀJ)⁻¹_ii), σ² = SSR/(n − p); NaN when undefined
+    // Standard error per 1° of curve noise, √((JᵀJ)⁻¹_ii): identifiability apart from the fit's residual.
+    double standard_error_per_deg = 0;
+    bool identifiable = true;  // false: in JᵀJ's (numerical) null space, or the curve does not move with it
+};
+
+struct CalibrationResult {
+    bool converged = false;  // Ipopt reported an optimum (or acceptable level) at the best start
+    bool evaluated = false;  // the best point's sweep solved (the fields below are meaningful)
+    int iterations = 0;      // Ipopt's, over every start tried
+    int starts_tried = 0;
+    int best_start = 0;              // 0-based index of the start whose end point is returned
+    int sweeps = 0;                  // curve evaluations (load sweeps), finite-difference rests excluded
+    int rest_rule_differences = 0;   // Jacobians whose rest took the rest rule's differences (2 rests per parameter)
+    std::string status;              // Ipopt's status at the best start, or why nothing was fitted
+    std::vector<CurvePoint> target;  // the curve, in the order given
+    std::vector<double> fitted_dtheta_deg;  // the fitted model's Δθ at each target moment
+    std::vector<double> residual_deg;       // fitted − target
+    double rms_deg = 0;
+    double ssr_deg2 = 0;
+    int observations = 0;  // points with M ≠ 0 (at M = 0, Δθ is 0 by definition)
+    std::vector<CalibratedParameter> parameters;
+    Eigen::MatrixXd jacobian;             // dΔθ/dp at the fit [deg per unit], target points × parameters
+    Eigen::MatrixXd fisher;               // JᵀJ
+    Eigen::VectorXd fisher_eigenvalues;   // ascending
+    Eigen::MatrixXd fisher_eigenvectors;  // columns, as the eigenvalues
+    double condition_number = 0;          // λ_max/λ_min of JᵀJ (infinite when singular)
+    ModelDescription model;               // the fitted model, every slack an explicit slack_length
+    std::vector<double> slack_mm;         // every ligament's slack in `model`
+};
+
+// Fits `parameters` of `model` to `curve`. Every moment must be one of the model's load
+// steps (within kMomentTolerance_Nm); throws std::invalid_argument otherwise, or when
+// there are fewer points with M ≠ 0 than parameters, or the start model does not solve.
+// Reentrant: no state is shared between calls but Ipopt's per-thread application.
+CalibrationResult calibrate(const ModelDescription& model, const std::vector<CurvePoint>& curve,
+                            const std::vector<FitParameter>& parameters, const CalibrationSettings& settings = {});
+
+// calibrate(model, curve, slackParameters(model), settings): every slack length.
+CalibrationResult calibrateSlackLengths(const ModelDescription& model, const std::vector<CurvePoint>& curve,
+                                        const CalibrationSettings& settings = {});
+
+// A curve moment matches a load step when |M − M_step| ≤ this (the CSV's moments are
+// written with round-trip digits, so an exact match is usual).
+constexpr double kMomentTolerance_Nm = 1e-6;
+// The load step a moment is at, or −1.
+int loadStepOf(const Load& load, double moment_Nm);
+
+// The curve and its exact Jacobian at the given parameter values (in the order of
+// `parameters`), for the tests and for callers with their own optimiser. `solved` is
+// false when the sweep (or a finite-difference rest) did not solve.
+struct CurveSensitivity {
+    bool solved = false;
+    std::vector<double> dtheta_deg;  // at each curve moment
+    Eigen::MatrixXd jacobian;        // deg per parameter unit
+    bool rest_by_rule = false;       // the rest was unloaded: its sensitivity is by the rest rule's differences
+};
+CurveSensitivity curveSensitivity(const ModelDescription& model, const std::vector<double>& moments_Nm,
+                                  const std::vector<FitParameter>& parameters, const std::vector<double>& values);
+
+}  // namespace ankle

@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""`ankle calibrate` through the command line: its outputs, exit codes and the round trip.
+
+- A curve made by `ankle solve` from known slack lengths (the reference ankle's
+  0.97-1.02 x, written as slack factors) is fed back as it is (response.csv): exit 0,
+  calibrated.xml, response.csv and calibration.json written, every step fitted to 1e-4 deg,
+  and `ankle solve calibrated.xml` gives back the calibration's response.csv byte for byte.
+- A subset of the steps, with only moment_Nm,dtheta_deg, fits too.
+- An iteration limit of 1 does not converge: exit 3, a message on stderr, and the best
+  point written with "converged": false.
+
+usage: cli_calibrate.py --ankle PATH/TO/ankle --model xml/planar_ankle.xml
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# The known slack factors (a fixed draw in [0.97, 1.02]).
+FACTORS = {"ATT": 0.985, "TC": 1.012, "PTT": 0.974, "ATF": 1.004, "CF": 0.993, "PTF": 1.017}
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAIL " + what, flush=True)
+
+
+def run(ankle, args):
+    return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
+
+
+def read_csv(path):
+    with open(path, encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--ankle", required=True)
+    p.add_argument("--model", required=True)
+    a = p.parse_args()
+    ankle, model = os.path.abspath(a.ankle), os.path.abspath(a.model)
+    tmp = tempfile.mkdtemp(prefix="ankle_cli_calibrate_")
+    try:
+        with open(model, encoding="utf-8") as f:
+            text = f.read()
+        for name, factor in FACTORS.items():
+            text, n = re.subn(r'(<ligament name="%s"[^>]*slack_factor=")1(")' % name, r"\g<1>%r\2" % factor, text)
+            assert n == 1, name
+        known = os.path.join(tmp, "known.xml")
+        with open(known, "w", encoding="utf-8") as f:
+            f.write(text)
+        r = run(ankle, ["solve", known, "--out", os.path.join(tmp, "known")])
+        check(r.returncode == 0, f"solving the known model: exit {r.returncode}: {r.stderr}")
+        curve = os.path.join(tmp, "known", "response.csv")
+
+        # The whole curve, as ankle solve wrote it.
+        out = os.path.join(tmp, "fit")
+        r = run(ankle, ["calibrate", model, "--curve", curve, "--out", out])
+        check(r.returncode == 0, f"calibrate: exit {r.returncode}, expected 0: {r.stderr}")
+        for name in ("calibrated.xml", "response.csv", "calibration.json"):
+            check(os.path.isfile(os.path.join(out, name)), f"{name} was not written")
+        with open(os.path.join(out, "calibration.json"), encoding="utf-8") as f:
+            cal = json.load(f)
+        for key in ("converged", "iterations", "steps", "rms_deg", "parameters", "fisher", "observations"):
+            check(key in cal, f"calibration.json has no '{key}'")
+        check(cal["converged"] is True, "the fit did not converge")
+        check(len(cal["steps"]) == 51, f"{len(cal['steps'])} steps, expected 51")
+        worst = max(abs(s["residual_deg"]) for s in cal["steps"])
+        check(worst <= 1e-4, f"largest residual {worst} deg > 1e-4")
+        check(len(cal["parameters"]) == 6, "not six parameters")
+        for q in cal["parameters"]:
+            for key in ("name", "ligament", "start", "value", "unit", "bounds", "standard_error", "identifiable"):
+                check(key in q, f"parameter has no '{key}'")
+            check(q["name"] == "slack" and q["unit"] == "mm", f"parameter {q['ligament']} is not a slack in mm")
+        check(cal["fisher"]["condition_number"] is None or cal["fisher"]["condition_number"] >= 1,
+              "condition number below 1")
+        check(len(cal["fisher"]["eigenvalues"]) == 6, "not six eigenvalues")
+        fitted = {row["moment_Nm"]: float(row["dtheta_deg"]) for row in read_csv(os.path.join(out, "response.csv"))}
+        target = {row["moment_Nm"]: float(row["dtheta_deg"]) for row in read_csv(curve)}
+        check(fitted.keys() == target.keys(), "response.csv has other moments than the curve")
+        check(max(abs(fitted[m] - target[m]) for m in target) <= 1e-4, "response.csv differs from the curve")
+        with open(os.path.join(out, "calibrated.xml"), encoding="utf-8") as f:
+            cxml = f.read()
+        check(cxml.count("slack_length=") == 6 and "slack_factor=" not in cxml,
+              "calibrated.xml does not give every slack as slack_length")
+
+        # Round trip: ankle solve on calibrated.xml gives back response.csv.
+        again = os.path.join(tmp, "again")
+        r = run(ankle, ["solve", os.path.join(out, "calibrated.xml"), "--out", again])
+        check(r.returncode == 0, f"solving calibrated.xml: exit {r.returncode}")
+        with open(os.path.join(out, "response.csv"), "rb") as f1, open(os.path.join(again, "response.csv"), "rb") as f2:
+            check(f1.read() == f2.read(), "ankle solve calibrated.xml does not give back response.csv")
+
+        # A subset of the steps, with only the two columns.
+        rows = read_csv(curve)
+        subset = os.path.join(tmp, "subset.csv")
+        with open(subset, "w", encoding="utf-8") as f:
+            f.write("moment_Nm,dtheta_deg\n")
+            for row in rows[::5]:
+                f.write(f"{row['moment_Nm']},{row['dtheta_deg']}\n")
+        r = run(ankle, ["calibrate", model, "--curve", subset, "--out", os.path.join(tmp, "subset")])
+        check(r.returncode == 0, f"calibrate on a subset: exit {r.returncode}: {r.stderr}")
+        with open(os.path.join(tmp, "subset", "calibration.json"), encoding="utf-8") as f:
+            sub = json.load(f)
+        check(len(sub["steps"]) == len(rows[::5]), "the subset's steps are not the curve's")
+        check(max(abs(s["residual_deg"]) for s in sub["steps"]) <= 1e-4, "the subset is not fitted to 1e-4 deg")
+
+        # One slack length only, by name.
+        r = run(ankle, ["calibrate", known, "--curve", curve, "--fit", "ATF.slack", "--out", os.path.join(tmp, "one")])
+        check(r.returncode == 0, f"calibrate --fit ATF.slack: exit {r.returncode}: {r.stderr}")
+
+        # Not converged: exit 3, said on stderr, the best point written and marked.
+        nc = os.path.join(tmp, "nc")
+        r = run(ankle, ["calibrate", model, "--curve", curve, "--max-iterations", "1", "--out", nc])
+        check(r.returncode == 3, f"--max-iterations 1: exit {r.returncode}, expected 3")
+        check("did not converge" in r.stderr, f"stderr does not say it did not converge: {r.stderr!r}")
+        with open(os.path.join(nc, "calibration.json"), encoding="utf-8") as f:
+            check(json.load(f)["converged"] is False, "a fit that did not converge is not marked so")
+        for name in ("calibrated.xml", "response.csv"):
+            check(os.path.isfile(os.path.join(nc, name)), f"not converged: {name} was not written")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    if failures:
+        print(f"{len(failures)} failure(s)")
+        return 1
+    print("all calibrate checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
