@@ -32,6 +32,8 @@ constexpr double kRelativeStep = 1e-6;
 // parameter with more than kUnseenShare of its weight in them is not identifiable.
 constexpr double kNullRelative = 1e-10;
 constexpr double kUnseenShare = 0.01;
+// A further start's step from the best point, along a unit direction in relative parameters.
+constexpr double kEscapeStep = 0.05;
 
 // d flexion [rad] / d displacement [δω; δv] at R: flexion = atan2(−R01, R11) and
 // dR = [δω]× R give dφ = δω_z − R21 (R01 δω_x + R11 δω_y)/(R01² + R11²).
@@ -565,12 +567,33 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
         start[k] = fit.startValue(parameters[k]);
         bounds(base, parameters[k], start[k], settings, lower[k], upper[k]);
     }
+    double best_ssr = std::numeric_limits<double>::infinity();
+    std::vector<double> best_x;
+    // Start s ≥ 1 leaves the best point so far along the curve's k-th weakest direction
+    // (k = (s − 1)/2, first − then +), in parameters relative to their starts: the
+    // directions where other minima lie, behind a kink of the response, the dominant ones
+    // being already fitted. Without a solved point, toward the lower then the upper bound.
     const auto startNumber = [&](int s) {
         std::vector<double> x = start;
-        for (int k = 0; k < np; ++k) {
-            if (s == 1) x[k] = start[k] - 0.25 * (start[k] - lower[k]);
-            if (s == 2) x[k] = start[k] + 0.25 * (upper[k] - start[k]);
+        if (s == 0) return x;
+        const double sign = s % 2 == 1 ? -1.0 : 1.0;
+        bool by_rule = false;
+        Eigen::MatrixXd J;
+        if (!best_x.empty()) {
+            fit.apply(best_x);
+            if (fit.solve() && fit.jacobian(J, by_rule)) {
+                for (int k = 0; k < np; ++k) J.col(k) *= start[k];
+                const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
+                const int direction = ((s - 1) / 2) % np;
+                for (int k = 0; k < np; ++k) {
+                    x[k] = best_x[k] * (1 + sign * kEscapeStep * eig.eigenvectors()(k, direction));
+                    x[k] = std::min(std::max(x[k], lower[k] + 1e-6 * (upper[k] - lower[k])),
+                                    upper[k] - 1e-6 * (upper[k] - lower[k]));
+                }
+                return x;
+            }
         }
+        for (int k = 0; k < np; ++k) x[k] = start[k] + 0.25 * (sign < 0 ? lower[k] - start[k] : upper[k] - start[k]);
         return x;
     };
 
@@ -579,9 +602,7 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
     app->Options()->SetNumericValue("tol", settings.tolerance);
     app->Options()->SetNumericValue("acceptable_tol", 100 * settings.tolerance);
 
-    double best_ssr = std::numeric_limits<double>::infinity();
-    std::vector<double> best_x;
-    const int starts = std::max(1, std::min(settings.max_starts, 3));
+    const int starts = std::max(1, settings.max_starts);
     for (int s = 0; s < starts; ++s) {
         Ipopt::ApplicationReturnStatus status;
         Ipopt::SmartPtr<CurveFitNlp> nlp;
@@ -604,7 +625,9 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
         } else if (out.status.empty()) {
             out.status = "Ipopt status " + std::to_string(static_cast<int>(status));
         }
-        if (converged) break;
+        // A converged start ends the search only where it fits the curve: a local minimum
+        // of a curve with kinks is no proof that nothing fits better.
+        if (converged && std::sqrt(nlp->best_ssr / out.observations) <= settings.good_fit_rms_deg) break;
     }
     out.sweeps = fit.sweeps();
     out.rest_rule_differences = fit.ruleDifferences();

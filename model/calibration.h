@@ -13,9 +13,12 @@
 // the rest rule of model/neutral_zone.h, so its sensitivity is a central difference of
 // that rule (solveRest with p ± h, h = 1e-6 × |p|) — the one place the IFT cannot apply.
 //
-// Starts (deterministic): the model's own values, then, only if the fit before did not
-// converge, each parameter a quarter of the way from its start to its lower bound, then a
-// quarter of the way to its upper bound. The best point of those tried is returned.
+// Starts (deterministic): the model's own values; then, only while no start has converged
+// to an RMS residual within CalibrationSettings::good_fit_rms_deg, the best point so far
+// moved by 5 % along the weakest eigen-directions of JᵀJ in relative parameters (the
+// weakest first, − then +, then the second weakest, ...): where a curve with kinks (a
+// ligament going slack, the rest leaving its zone) hides other minima. The best point of
+// those tried is returned.
 //
 // Ipopt is called with the shared linear-solver mutex (model/ipopt_statics.h) held,
 // released while the callbacks solve the statics (which may take it themselves): no
@@ -62,7 +65,10 @@ struct CalibrationSettings {
     double slack_upper_factor = 1.15;
     double law_lower_factor = 0.5;
     double law_upper_factor = 2.0;
-    int max_starts = 3;        // of the deterministic starts above
+    int max_starts = 5;  // of the deterministic starts above
+    // A converged start whose RMS residual is at most this ends the search; otherwise the
+    // next start is tried (a measured curve with noise tries them all).
+    double good_fit_rms_deg = 1e-6;
     int max_iterations = 60;   // Ipopt's, per start
     double tolerance = 1e-10;  // Ipopt's tol (its acceptable_tol is 100× this)
 };
