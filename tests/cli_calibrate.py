@@ -100,18 +100,18 @@ def main():
         with open(os.path.join(out, "response.csv"), "rb") as f1, open(os.path.join(again, "response.csv"), "rb") as f2:
             check(f1.read() == f2.read(), "ankle solve calibrated.xml does not give back response.csv")
 
-        # A subset of the steps, with only the two columns.
+        # Every second step, with only the two columns.
         rows = read_csv(curve)
         subset = os.path.join(tmp, "subset.csv")
         with open(subset, "w", encoding="utf-8") as f:
             f.write("moment_Nm,dtheta_deg\n")
-            for row in rows[::5]:
+            for row in rows[::2]:
                 f.write(f"{row['moment_Nm']},{row['dtheta_deg']}\n")
         r = run(ankle, ["calibrate", model, "--curve", subset, "--out", os.path.join(tmp, "subset")])
         check(r.returncode == 0, f"calibrate on a subset: exit {r.returncode}: {r.stderr}")
         with open(os.path.join(tmp, "subset", "calibration.json"), encoding="utf-8") as f:
             sub = json.load(f)
-        check(len(sub["steps"]) == len(rows[::5]), "the subset's steps are not the curve's")
+        check(len(sub["steps"]) == len(rows[::2]), "the subset's steps are not the curve's")
         check(max(abs(s["residual_deg"]) for s in sub["steps"]) <= 1e-4, "the subset is not fitted to 1e-4 deg")
 
         # One slack length only, by name.
