@@ -73,11 +73,24 @@ std::string calibrationJson(const CalibrationResult& r, const ModelDescription& 
         w.endArray();
     }
     w.endArray();
+    w.field("relative_condition_number", r.relative_condition_number);
+    w.key("relative_eigenvalues").beginArray();
+    for (Eigen::Index k = 0; k < r.relative_fisher_eigenvalues.size(); ++k) w.value(r.relative_fisher_eigenvalues[k]);
+    w.endArray();
+    w.key("relative_eigenvectors").beginArray();
+    for (Eigen::Index k = 0; k < r.relative_fisher_eigenvectors.cols(); ++k) {
+        w.beginArray();
+        for (Eigen::Index j = 0; j < r.relative_fisher_eigenvectors.rows(); ++j)
+            w.value(r.relative_fisher_eigenvectors(j, k));
+        w.endArray();
+    }
+    w.endArray();
     w.endObject();
     w.key("settings").beginObject();
     w.key("slack_bounds_factor").beginArray().value(s.slack_lower_factor).value(s.slack_upper_factor).endArray();
     w.key("law_bounds_factor").beginArray().value(s.law_lower_factor).value(s.law_upper_factor).endArray();
     w.field("max_starts", s.max_starts);
+    w.field("good_fit_rms_deg", s.good_fit_rms_deg);
     w.field("max_iterations", s.max_iterations);
     w.field("tolerance", s.tolerance);
     w.endObject();
@@ -93,7 +106,8 @@ void printResult(const CalibrationResult& r) {
     for (const CalibratedParameter& p : r.parameters)
         std::printf("%-10s %-8s %14.6f %14.6f %12.3e %s%s\n", p.ligament.c_str(), p.name.c_str(), p.start, p.value,
                     p.standard_error, p.unit.c_str(), p.identifiable ? "" : "  (not identifiable)");
-    std::printf("condition number of J'J: %.4e\n", r.condition_number);
+    std::printf("condition number of J'J: %.4e (parameters relative to their starts: %.4e)\n", r.condition_number,
+                r.relative_condition_number);
 }
 
 int runCalibrate(const std::string& model_path, const std::string& curve_path, const std::string& fit_list,

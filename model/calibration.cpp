@@ -28,9 +28,10 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The relative step of the central differences (law parameters, the rest rule).
 constexpr double kRelativeStep = 1e-6;
-// JᵀJ's eigen directions with λ ≤ this × λ_max are numerically unseen by the curve; a
-// parameter with more than kUnseenShare of its weight in them is not identifiable.
-constexpr double kNullRelative = 1e-10;
+// The eigen-directions of JᵀJ in relative parameters with λ ≤ this × λ_max are unseen by
+// the curve (seen 10⁴ times less than the best-seen one); a parameter with more than
+// kUnseenShare of its weight in them is not identifiable.
+constexpr double kNullRelative = 1e-8;
 constexpr double kUnseenShare = 0.01;
 // A further start's step from the best point, along a unit direction in relative parameters.
 constexpr double kEscapeStep = 0.05;
@@ -437,23 +438,36 @@ void fisherStatistics(CalibrationResult& out) {
     const double lmax = np > 0 ? out.fisher_eigenvalues.maxCoeff() : 0;
     const double lmin = np > 0 ? out.fisher_eigenvalues.minCoeff() : 0;
     out.condition_number = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
-    // The pseudo-inverse over the seen directions.
+    // Identifiability in relative parameters (each scaled by its start), which does not
+    // depend on the units when slack lengths and law parameters are fitted together.
+    Eigen::VectorXd scale(np);
+    for (int j = 0; j < np; ++j)
+        scale[j] = std::abs(out.parameters[j].start) > 0 ? std::abs(out.parameters[j].start) : 1;
+    const Eigen::MatrixXd relative = scale.asDiagonal() * out.fisher * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> rel(relative);
+    out.relative_fisher_eigenvalues = rel.eigenvalues();
+    out.relative_fisher_eigenvectors = rel.eigenvectors();
+    const double rmax = np > 0 ? rel.eigenvalues().maxCoeff() : 0;
+    const double rmin = np > 0 ? rel.eigenvalues().minCoeff() : 0;
+    out.relative_condition_number = rmin > 0 ? rmax / rmin : std::numeric_limits<double>::infinity();
+    // The pseudo-inverse over the seen directions, back in the parameters' units.
     Eigen::MatrixXd inverse = Eigen::MatrixXd::Zero(np, np);
     std::vector<bool> unseen(np, false);
     for (int k = 0; k < np; ++k) {
-        const double l = out.fisher_eigenvalues[k];
-        if (l > kNullRelative * lmax && l > 0)
-            inverse += out.fisher_eigenvectors.col(k) * out.fisher_eigenvectors.col(k).transpose() / l;
+        const double l = rel.eigenvalues()[k];
+        if (l > kNullRelative * rmax && l > 0)
+            inverse += rel.eigenvectors().col(k) * rel.eigenvectors().col(k).transpose() / l;
         else unseen[k] = true;
     }
+    inverse = scale.asDiagonal() * inverse * scale.asDiagonal();
     const int dof = out.observations - np;
     const double sigma2 = dof > 0 ? out.ssr_deg2 / dof : kNaN;
     for (int j = 0; j < np; ++j) {
         double share = 0;
         for (int k = 0; k < np; ++k)
-            if (unseen[k]) share += out.fisher_eigenvectors(j, k) * out.fisher_eigenvectors(j, k);
+            if (unseen[k]) share += rel.eigenvectors()(j, k) * rel.eigenvectors()(j, k);
         CalibratedParameter& p = out.parameters[j];
-        p.identifiable = share <= kUnseenShare && !(lmax <= 0);
+        p.identifiable = share <= kUnseenShare && rmax > 0;
         p.standard_error_per_deg = p.identifiable ? std::sqrt(inverse(j, j)) : kNaN;
         p.standard_error = p.identifiable ? std::sqrt(sigma2 * inverse(j, j)) : kNaN;
     }

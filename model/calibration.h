@@ -83,7 +83,9 @@ struct CalibratedParameter {
     double standard_error = 0;  // √(σ² (JᵀJ)⁻¹_ii), σ² = SSR/(n − p); NaN when undefined
     // Standard error per 1° of curve noise, √((JᵀJ)⁻¹_ii): identifiability apart from the fit's residual.
     double standard_error_per_deg = 0;
-    bool identifiable = true;  // false: in JᵀJ's (numerical) null space, or the curve does not move with it
+    // false: over 1 % of its weight (relative parameters) in directions of JᵀJ with an
+    // eigenvalue below 1e-8 × the largest; its standard errors are then NaN (null in JSON).
+    bool identifiable = true;
 };
 
 struct CalibrationResult {
@@ -107,8 +109,13 @@ struct CalibrationResult {
     Eigen::VectorXd fisher_eigenvalues;   // ascending
     Eigen::MatrixXd fisher_eigenvectors;  // columns, as the eigenvalues
     double condition_number = 0;          // λ_max/λ_min of JᵀJ (infinite when singular)
-    ModelDescription model;               // the fitted model, every slack an explicit slack_length
-    std::vector<double> slack_mm;         // every ligament's slack in `model`
+    // JᵀJ with each parameter relative to its start, D JᵀJ D (D = diag |start|): unit-free,
+    // the basis of the identifiability flags and of the further starts.
+    Eigen::VectorXd relative_fisher_eigenvalues;   // ascending
+    Eigen::MatrixXd relative_fisher_eigenvectors;  // columns
+    double relative_condition_number = 0;
+    ModelDescription model;        // the fitted model, every slack an explicit slack_length
+    std::vector<double> slack_mm;  // every ligament's slack in `model`
 };
 
 // Fits `parameters` of `model` to `curve`. Every moment must be one of the model's load
