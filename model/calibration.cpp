@@ -29,9 +29,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The relative step of the central differences (law parameters, the rest rule).
 constexpr double kRelativeStep = 1e-6;
 // The eigen-directions of JᵀJ in relative parameters with λ ≤ this × λ_max are unseen by
-// the curve (seen 10⁴ times less than the best-seen one); a parameter with more than
+// the curve (seen over 3000 times less than the best-seen one); a parameter with more than
 // kUnseenShare of its weight in them is not identifiable.
-constexpr double kNullRelative = 1e-8;
+constexpr double kNullRelative = 1e-7;
 constexpr double kUnseenShare = 0.01;
 // A further start's step from the best point, along a unit direction in relative parameters.
 constexpr double kEscapeStep = 0.05;
@@ -612,18 +612,24 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
     };
 
     Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = calibrationApp();
-    app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
     app->Options()->SetNumericValue("tol", settings.tolerance);
     app->Options()->SetNumericValue("acceptable_tol", 100 * settings.tolerance);
+    // Near a minimum the line search of a curve with kinks can stall on roundoff: five
+    // iterations at the acceptable level end the start.
+    app->Options()->SetIntegerValue("acceptable_iter", 5);
 
     const int starts = std::max(1, settings.max_starts);
     for (int s = 0; s < starts; ++s) {
         Ipopt::ApplicationReturnStatus status;
         Ipopt::SmartPtr<CurveFitNlp> nlp;
         int iterations = 0;
+        const std::vector<double> x0 = startNumber(s);  // solves the statics: before the lock
         {
             std::unique_lock<std::mutex> lock(ipoptLinearSolverMutex());
-            nlp = new CurveFitNlp(fit, target, startNumber(s), lower, upper, lock);
+            // A further start is near a minimum or nowhere: half the iterations.
+            app->Options()->SetIntegerValue(
+                "max_iter", s == 0 ? settings.max_iterations : std::max(10, settings.max_iterations / 2));
+            nlp = new CurveFitNlp(fit, target, x0, lower, upper, lock);
             status = app->OptimizeTNLP(nlp);
             iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
         }

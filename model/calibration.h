@@ -69,7 +69,7 @@ struct CalibrationSettings {
     // A converged start whose RMS residual is at most this ends the search; otherwise the
     // next start is tried (a measured curve with noise tries them all).
     double good_fit_rms_deg = 1e-6;
-    int max_iterations = 60;   // Ipopt's, per start
+    int max_iterations = 60;   // Ipopt's, for the first start (half for each further one)
     double tolerance = 1e-10;  // Ipopt's tol (its acceptable_tol is 100× this)
 };
 
@@ -84,7 +84,7 @@ struct CalibratedParameter {
     // Standard error per 1° of curve noise, √((JᵀJ)⁻¹_ii): identifiability apart from the fit's residual.
     double standard_error_per_deg = 0;
     // false: over 1 % of its weight (relative parameters) in directions of JᵀJ with an
-    // eigenvalue below 1e-8 × the largest; its standard errors are then NaN (null in JSON).
+    // eigenvalue below 1e-7 × the largest; its standard errors are then NaN (null in JSON).
     bool identifiable = true;
 };
 
