@@ -3,6 +3,8 @@
 // tests/test_calibration.cpp), from the reference model, on one core.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -19,10 +21,10 @@ ankle::ModelDescription reference() {
     return ankle::readModelString(ankle::defaultModelXml(), ankle::defaultModelName());
 }
 
-std::vector<ankle::CurvePoint> knownCurve() {
+std::vector<ankle::CurvePoint> knownCurve(std::uint64_t seed = 20261213) {
     ankle::ModelDescription m = reference();
     const ankle::JointForces forces(m);
-    std::mt19937_64 rng(20261213);
+    std::mt19937_64 rng(seed);
     for (size_t i = 0; i < m.ligaments.size(); ++i) {
         const double f = 0.97 + 0.05 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
         m.ligaments[i].slack_kind = ankle::SlackKind::Length;
@@ -50,6 +52,28 @@ void BM_CalibrateSixSlackLengths(benchmark::State& state) {
     state.counters["converged"] = r.converged;
 }
 BENCHMARK(BM_CalibrateSixSlackLengths)->Unit(benchmark::kMillisecond);
+
+// The same for the draws of seeds 1–20: how often the fit reproduces the curve to 1e-4°
+// per step, and the time of the whole set (the hard draws need further starts).
+void BM_CalibrateTwentyDraws(benchmark::State& state) {
+    const ankle::ModelDescription m = reference();
+    std::vector<std::vector<ankle::CurvePoint>> curves;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) curves.push_back(knownCurve(seed));
+    int fitted = 0, one_start = 0;
+    for (auto _ : state) {
+        fitted = one_start = 0;
+        for (const auto& curve : curves) {
+            const ankle::CalibrationResult r = ankle::calibrateSlackLengths(m, curve);
+            double worst = 0;
+            for (double x : r.residual_deg) worst = std::max(worst, std::abs(x));
+            fitted += worst <= 1e-4;
+            one_start += r.starts_tried == 1;
+        }
+    }
+    state.counters["fitted_to_1e-4_deg"] = fitted;
+    state.counters["one_start"] = one_start;
+}
+BENCHMARK(BM_CalibrateTwentyDraws)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
