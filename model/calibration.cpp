@@ -613,10 +613,13 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
 
     Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = calibrationApp();
     app->Options()->SetNumericValue("tol", settings.tolerance);
-    app->Options()->SetNumericValue("acceptable_tol", 100 * settings.tolerance);
-    // Near a minimum the line search of a curve with kinks can stall on roundoff: five
-    // iterations at the acceptable level end the start.
+    // A minimum may sit on a kink of the response (a ligament just slack at some step),
+    // where the gradient does not vanish and the line search stalls: five iterations in
+    // which the objective changes by less than 1e-9 (relative) end the start, as Ipopt's
+    // "acceptable level".
     app->Options()->SetIntegerValue("acceptable_iter", 5);
+    app->Options()->SetNumericValue("acceptable_tol", 1e19);
+    app->Options()->SetNumericValue("acceptable_obj_change_tol", 1e-9);
 
     const int starts = std::max(1, settings.max_starts);
     for (int s = 0; s < starts; ++s) {

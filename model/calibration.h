@@ -70,7 +70,7 @@ struct CalibrationSettings {
     // next start is tried (a measured curve with noise tries them all).
     double good_fit_rms_deg = 1e-6;
     int max_iterations = 60;   // Ipopt's, for the first start (half for each further one)
-    double tolerance = 1e-10;  // Ipopt's tol (its acceptable_tol is 100× this)
+    double tolerance = 1e-10;  // Ipopt's tol
 };
 
 struct CalibratedParameter {
@@ -89,7 +89,9 @@ struct CalibratedParameter {
 };
 
 struct CalibrationResult {
-    bool converged = false;  // Ipopt reported an optimum (or acceptable level) at the best start
+    // Ipopt reported an optimum at the best start, or its acceptable level: the objective
+    // changed by less than 1e-9 (relative) over 5 iterations (a minimum on a kink).
+    bool converged = false;
     bool evaluated = false;  // the best point's sweep solved (the fields below are meaningful)
     int iterations = 0;      // Ipopt's, over every start tried
     int starts_tried = 0;
