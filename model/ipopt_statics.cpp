@@ -159,6 +159,11 @@ IpoptLockTimes ipoptLockTimes() {
     return t;
 }
 
+std::mutex& ipoptLinearSolverMutex() {
+    static std::mutex mumps;
+    return mumps;
+}
+
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
     IpoptOutcome out;
@@ -184,9 +189,8 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
     {
         // Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state:
         // two threads inside it at once abort the program. Ipopt is the rare path.
-        static std::mutex mumps;
         const auto asked = std::chrono::steady_clock::now();
-        const std::lock_guard<std::mutex> lock(mumps);
+        const std::lock_guard<std::mutex> lock(ipoptLinearSolverMutex());
         const auto got = std::chrono::steady_clock::now();
         status = app->OptimizeTNLP(nlp);
         lock_waited_ns += nanosecondsBetween(asked, got);

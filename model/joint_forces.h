@@ -80,6 +80,11 @@ public:
     // Changes whenever the parameters may have: equal generations, equal forces (a copy
     // keeps its original's). What lets a solver reuse an evaluation.
     std::uint64_t generation() const { return generation_; }
+    // Set ligament i's law (new parameter values: calibration).
+    void setLigamentLaw(int i, const LigamentLaw& law) {
+        elements_[i].law = law;
+        generation_ = nextGeneration();
+    }
 
     // The external load at sweep moment M [N·m]: moment [N·mm] and force [N] in the fixed frame.
     Vector6 externalWrench(double sweep_moment_Nm) const;
