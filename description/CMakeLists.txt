@@ -7,6 +7,7 @@ add_library(ankle_description
   slack_length.cpp
   joint_types.cpp
   ligament_laws.cpp
+  reference_prestrain.cpp
   laws/exponential_law.cpp
   laws/blankevoort_law.cpp
 )
@@ -14,4 +15,5 @@ target_include_directories(ankle_description PUBLIC $<BUILD_INTERFACE:${PROJECT_
 target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
 # The prestrain approach kinds (description/approaches/), one file each, and their registry.
 target_sources(ankle_description PRIVATE approach_kinds.cpp approaches/slack_factor_approach.cpp
-                                         approaches/reference_strain_approach.cpp approaches/random_approach.cpp)
+                                         approaches/reference_strain_approach.cpp approaches/random_approach.cpp
+                                         approaches/rest_strain_approach.cpp)

@@ -1,7 +1,10 @@
 // What a prestrain approach kind is: its KindSpec (the attribute that declares it and its
-// parameters) and how it sets a candidate's slack lengths from the ligament lengths at the
-// candidate's rest. The kinds are registered in description/approach_kinds.cpp; each lives
-// in its own file in description/approaches/.
+// parameters) and what it asks of the study to set a candidate's slack lengths: lengths it
+// computes itself from the ligament lengths at the candidate's rest, or a solve the study
+// does (the slack lengths that hold target strains at the variant's own rest, or those
+// fitted to the candidate's reference curve). The description says what; app/study solves.
+// The kinds are registered in description/approach_kinds.cpp; each lives in its own file
+// in description/approaches/.
 #pragma once
 
 #include <functional>
@@ -27,6 +30,19 @@ struct ApproachInput {
     const std::function<double()>& uniform01;
 };
 
+// How the study finds one variant's slack lengths.
+enum class SlackRule {
+    Given,       // `slack_mm` as the kind computed them
+    RestStrain,  // those that give each ligament `rest_strain` at the variant's own equilibrium rest
+    Calibrated,  // the candidate model's slack lengths fitted to the candidate's reference curve
+};
+
+struct SlackRequest {
+    SlackRule rule = SlackRule::Given;
+    std::vector<double> slack_mm;     // Given: per ligament [mm]; empty for the others
+    std::vector<double> rest_strain;  // RestStrain: the target strain per ligament; empty for the others
+};
+
 class ApproachKind {
 public:
     virtual ~ApproachKind() = default;
@@ -44,9 +60,22 @@ public:
     virtual std::string check(const ApproachDescription&) const { return {}; }
     // The variants the declaration stands for, in order: its own name, or one per draw.
     virtual std::vector<std::string> variantNames(const ApproachDescription& a) const { return {a.name}; }
+    // Appends one request per variant.
+    virtual void requests(const ApproachDescription& a, const ApproachInput& in,
+                          std::vector<SlackRequest>& out) const = 0;
+};
+
+// A kind whose slack lengths follow from the lengths at the candidate's rest alone.
+class GivenSlackApproach : public ApproachKind {
+public:
     // Appends one slack-length vector [mm] per variant, each with one entry per ligament.
     virtual void slackLengths(const ApproachDescription& a, const ApproachInput& in,
                               std::vector<std::vector<double>>& out) const = 0;
+    void requests(const ApproachDescription& a, const ApproachInput& in, std::vector<SlackRequest>& out) const final {
+        std::vector<std::vector<double>> lengths;
+        slackLengths(a, in, lengths);
+        for (std::vector<double>& s : lengths) out.push_back({SlackRule::Given, std::move(s), {}});
+    }
 };
 
 }  // namespace ankle

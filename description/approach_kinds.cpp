@@ -6,6 +6,7 @@
 
 #include "description/approaches/random_approach.h"
 #include "description/approaches/reference_strain_approach.h"
+#include "description/approaches/rest_strain_approach.h"
 #include "description/approaches/slack_factor_approach.h"
 #include "description/input_error.h"
 
@@ -33,7 +34,8 @@ const std::vector<const ApproachKind*>& approachKinds() {
     static const SlackFactorApproach slack_factor;
     static const ReferenceStrainApproach reference_strain;
     static const RandomApproach random;
-    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random};
+    static const RestStrainApproach rest_strain;
+    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random, &rest_strain};
     return kinds;
 }
 

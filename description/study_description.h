@@ -8,6 +8,7 @@
 
 #include "description/description.h"
 #include "description/parameter_values.h"
+#include "description/reference_prestrain.h"
 
 namespace ankle {
 
@@ -33,7 +34,7 @@ struct LigamentValue {
 // One <approach> of the study; description/approach_kinds.h has the kinds.
 struct ApproachDescription {
     std::string name;
-    std::string kind;            // its kind's tag: slack_factor, reference_strain, random
+    std::string kind;            // its kind's tag: slack_factor, reference_strain, random, rest_strain
     std::string generator;       // the tag's value for a kind whose tag names a generator (random="eq2")
     ParameterValues parameters;  // every parameter of the kind, defaults filled in
     std::vector<LigamentValue> ligament_values;
@@ -58,6 +59,8 @@ struct StudyDescription {
     bool perturb_geometry = true;
     bool perturb_materials = true;
     bool perturb_radii = false;
+    // How the candidates' reference slack lengths are set: Eq. (2), or target rest strains.
+    ReferencePrestrain reference_prestrain;
 
     // The texts the description was read from, kept so that a shard's manifest can rebuild
     // it anywhere (merge, resume) and so that a changed input is noticed.

@@ -71,10 +71,10 @@ private:
 
 }  // namespace
 
-SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings) {
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings, const Pose& start) {
     Continuation c(system, settings);
     SweepResult out;
-    RestLocation rest = c.rest(Pose{}, out.solves_);
+    RestLocation rest = c.rest(start, out.solves_);
     out.rest = std::move(rest.equilibrium);
     out.zone = std::move(rest.zone);
     out.points.resize(load.steps);

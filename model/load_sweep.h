@@ -29,7 +29,11 @@ struct SweepResult {
     int solves_ = 0;
 };
 
-// Solves the rest and the sweep of `load` on `system` with `settings`.
-SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings);
+// Solves the rest and the sweep of `load` on `system` with `settings`. The rest is solved
+// from `start`: the reference pose, or a rest already found (model/rest_strain.h's, whose
+// slack lengths are set for it, so that the sweep leaves from that equilibrium and not
+// from another one the same slack lengths may have).
+SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings,
+                       const Pose& start = Pose{});
 
 }  // namespace ankle

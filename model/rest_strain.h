@@ -4,8 +4,10 @@
 // With l_slack,i = l_i(q)/(1 + ε_i) for those ligaments (the others keep theirs), the
 // rest q is a root of the joint's equilibrium equations G(q) = Q(q, l_slack(q)) at zero
 // sweep moment: 3 (planar) or 6 (free) equations in q, the slack lengths following q.
-// Newton on G, from the reference pose, with G's Jacobian by central differences (the
-// slack lengths move with q, so the statics' stiffness alone is not G's Jacobian).
+// Newton on G, from the reference pose, with G's analytic Jacobian: the statics' stiffness
+// plus, for each such ligament, the change of its force with its slack length carried
+// along dl_slack/dq = (dl/dq)/(1 + ε) (the laws are functions of the strain, so that term
+// cancels the ligament's material stiffness and leaves its geometric one).
 #pragma once
 
 #include <string>
@@ -15,13 +17,25 @@
 
 namespace ankle {
 
+// Why no rest holds the strains: the Newton iteration stalled at a pose where the
+// residual cannot be reduced (no root near) with no contact touching, so that only a
+// contact pulling could hold the ligaments (ContactsWouldPull), or with contacts pushing
+// that still cannot balance them (LigamentsUnbalanced); or it ran out of iterations or
+// into non-finite numbers before it got there (NoConvergence).
+enum class RestStrainFailure { None, ContactsWouldPull, LigamentsUnbalanced, NoConvergence };
+
+// "contacts_would_pull", "ligaments_unbalanced", "no_convergence" (the study's reject
+// reasons); "" for None.
+const char* restStrainFailureName(RestStrainFailure failure);
+
 struct RestStrainSolution {
     bool solved = false;
     Pose rest;
     std::vector<double> slack_mm;  // every ligament's, those of the other kinds unchanged
     double residual = 0;           // Σ|G_i| at `rest`
     int iterations = 0;
-    std::string detail;  // why no such rest exists, if none was found
+    RestStrainFailure failure = RestStrainFailure::None;
+    std::string detail;  // why no such rest exists, if none was found: the cause in words
 };
 
 bool hasRestStrains(const ModelDescription& model);
@@ -29,5 +43,11 @@ bool hasRestStrains(const ModelDescription& model);
 // Solves the rest and the rest-strain slack lengths of `model` on `system` (whose forces
 // must have been built from `model`), and leaves those slack lengths set in `system`.
 RestStrainSolution solveRestStrains(AnkleSystem& system, const ModelDescription& model);
+
+// The same for targets given apart from a description: ligament `ligaments[k]` (an index
+// into the system's ligaments) at strain `strains[k]`; the others keep the slack lengths
+// `system` holds. Newton steps up to solver.max_newton_iterations, to solver.tolerance.
+RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>& ligaments,
+                                    const std::vector<double>& strains, const SolverSettings& solver);
 
 }  // namespace ankle

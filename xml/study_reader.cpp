@@ -42,13 +42,14 @@ public:
 
     StudyDescription read(const XMLElement& root) const {
         xml::checkAttributes(file_, root, {"name", "version"});
-        xml::checkChildren(file_, root, {"base_model", "perturb", "approaches", "runs"});
+        xml::checkChildren(file_, root, {"base_model", "perturb", "reference_prestrain", "approaches", "runs"});
         xml::checkFormatVersion(file_, root, kFormatVersion);
         StudyDescription s;
         s.name = xml::optionalString(file_, root, "name", "");
         s.source_file = file_;
         readBaseModel(xml::requiredChild(file_, root, "base_model"), s);
         if (const XMLElement* p = xml::optionalChild(file_, root, "perturb")) readPerturb(*p, s);
+        if (const XMLElement* p = xml::optionalChild(file_, root, "reference_prestrain")) readReferencePrestrain(*p, s);
         if (const XMLElement* a = xml::optionalChild(file_, root, "approaches")) readApproaches(*a, s);
         validateApproaches(s);
         readRuns(xml::requiredChild(file_, root, "runs"), s);
@@ -82,6 +83,30 @@ private:
         s.perturb_geometry = xml::optionalBool(file_, e, "geometry", s.perturb_geometry);
         s.perturb_materials = xml::optionalBool(file_, e, "materials", s.perturb_materials);
         s.perturb_radii = xml::optionalBool(file_, e, "radii", s.perturb_radii);
+    }
+
+    // Driven by referencePrestrainSpec(): both ends required, each in range, in order.
+    void readReferencePrestrain(const XMLElement& e, StudyDescription& s) const {
+        const KindSpec& spec = referencePrestrainSpec();
+        xml::checkAttributes(file_, e, {"rest_strain_min", "rest_strain_max"});
+        xml::checkChildren(file_, e, {});
+        double v[2];
+        for (int k = 0; k < 2; ++k) {
+            const ParameterSpec& p = spec.parameters[k];
+            v[k] = xml::requiredDouble(file_, e, p.name.c_str());
+            if (!p.inRange(v[k]))
+                xml::fail(
+                    file_, e,
+                    "<reference_prestrain>: " + p.name + " must be " + p.rangeText() + " (got " + num(v[k]) + ")");
+        }
+        if (v[0] > v[1])
+            xml::fail(file_, e,
+                      "<reference_prestrain>: rest_strain_min (" + num(v[0]) + ") is above rest_strain_max (" +
+                          num(v[1]) + ")");
+        s.reference_prestrain.rest_strain = true;
+        s.reference_prestrain.min = v[0];
+        s.reference_prestrain.max = v[1];
+        s.reference_prestrain.line = e.GetLineNum();
     }
 
     // The old form, <approaches random="N"/>, means today's approaches with N random ones.

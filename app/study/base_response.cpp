@@ -1,12 +1,21 @@
 #include "app/study/base_response.h"
 
 #include "app/study/variant_sweep.h"
+#include "model/rest_strain.h"
 
 namespace ankle {
 
 Curve baseModelResponse(const StudyDescription& study) {
     AnkleSystem system(study.base);
-    return solveVariant(system, study.base).curve;
+    // Rest-strain slack lengths are solved with the rest, as `ankle solve` does (the
+    // description's value is only a start), and the sweep leaves from that rest.
+    Pose start;
+    if (hasRestStrains(study.base)) {
+        const RestStrainSolution rs = solveRestStrains(system, study.base);
+        if (!rs.solved) return {};
+        start = rs.rest;
+    }
+    return solveVariant(system, study.base, start).curve;
 }
 
 std::vector<double> loadMoments_Nm(const StudyDescription& study) {

@@ -6,7 +6,8 @@
 
 namespace ankle {
 
-// Δθ [deg] of the base model as described (its own slack lengths) at each load step;
+// Δθ [deg] of the base model as described (its own slack lengths, rest strains solved
+// with its rest as `ankle solve` does) at each load step;
 // empty if it does not solve.
 Curve baseModelResponse(const StudyDescription& study);
 

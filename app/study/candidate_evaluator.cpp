@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "app/study/candidate_generator.h"
 #include "app/study/error_metric.h"
 #include "app/study/variant_sweep.h"
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
+#include "model/rest_strain.h"
 
 namespace ankle {
 namespace {
@@ -20,6 +22,13 @@ RestFlexion restFlexion(const VariantOutcome& v) {
     const double rest = jointAngles(v.rest).flexion_deg;
     if (v.zone.lo.empty()) return {rest, rest, rest};
     return {rest, v.zone.lo[0], v.zone.hi[0]};  // theta_deg comes first
+}
+
+// Every ligament's index, for a rest-strain solve that sets them all.
+std::vector<int> allLigaments(int n) {
+    std::vector<int> which(n);
+    for (int i = 0; i < n; ++i) which[i] = i;
+    return which;
 }
 
 std::vector<double> loadSteps(const Load& load) {
@@ -73,7 +82,7 @@ CandidateRecord CandidateEvaluator::evaluate(int run, int index) {
         GeneratedCandidate gen = generateCandidate(study_, run, index);
         timings_.generate_s += secondsSince(t0);
         return evaluateUntimed(run, index, std::move(gen), [&](const std::vector<double>& l0_mm) {
-            return approachSlackLengths(study_, run, index, l0_mm);
+            return approachRequests(study_, run, index, l0_mm);
         });
     });
 }
@@ -84,20 +93,43 @@ CandidateRecord CandidateEvaluator::evaluateInputs(int run, const CandidateInput
         GeneratedCandidate gen = generateCandidateFrom(study_, run, inputs.model_u);
         timings_.generate_s += secondsSince(t0);
         return evaluateUntimed(run, -1, std::move(gen), [&](const std::vector<double>& l0_mm) {
-            return approachSlackLengthsFrom(study_, run, inputs.approach_u, l0_mm);
+            return approachRequestsFrom(study_, run, inputs.approach_u, l0_mm);
         });
     });
 }
 
+bool CandidateEvaluator::setRequestedSlack(AnkleSystem& system, const CandidateRecord& rec, const SlackRequest& request,
+                                           Pose& start, std::string& reason, std::string& detail) {
+    JointForces& forces = system.updForces();
+    const int n_lig = forces.ligamentCount();
+    switch (request.rule) {
+        case SlackRule::Given:
+            for (int i = 0; i < n_lig; ++i) forces.setSlackLength(i, request.slack_mm.at(i));
+            return true;
+        case SlackRule::RestStrain: {
+            const RestStrainSolution rs =
+                solveRestStrains(system, allLigaments(n_lig), request.rest_strain, rec.model.solver);
+            start = rs.rest;  // the equilibrium the slack lengths were solved for
+            if (rs.solved) return true;
+            reason = restStrainFailureName(rs.failure);
+            detail = "rest strains: " + rs.detail;
+            return false;
+        }
+        case SlackRule::Calibrated: break;
+    }
+    throw std::invalid_argument("the study cannot solve for calibrated slack lengths");
+}
+
 CandidateRecord CandidateEvaluator::evaluateUntimed(
     int run, int index, GeneratedCandidate gen,
-    const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack_of) {
+    const std::function<std::vector<SlackRequest>(const std::vector<double>&)>& requests_of) {
     CandidateRecord rec;
     rec.run = run;
     rec.index = index;
 
     rec.model = std::move(gen.model);
     rec.slack_mm = std::move(gen.slack_mm);
+    rec.rest_strain_target = std::move(gen.rest_strain_target);
     if (!gen.invalid_reason.empty()) {
         rec.reject_reason = "invalid_geometry";
         rec.failed_variant = "geometry";
@@ -109,9 +141,25 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(
     AnkleSystem& system = systemFor(rec.model);
     timings_.setup_s += secondsSince(t0);
 
-    // The reference: the perturbed model with its Eq. (2) slack lengths.
+    // The reference: the perturbed model with its Eq. (2) slack lengths, or those that hold
+    // the drawn target strains at its own rest, solved with it.
     t0 = Clock::now();
-    const VariantOutcome reference = solveVariant(system, rec.model);
+    Pose reference_start;
+    if (!rec.rest_strain_target.empty()) {
+        const int n = system.forces().ligamentCount();
+        const RestStrainSolution rs =
+            solveRestStrains(system, allLigaments(n), rec.rest_strain_target, rec.model.solver);
+        for (int i = 0; i < n; ++i) rec.model.ligaments[i].slack_value = rec.slack_mm[i] = rs.slack_mm[i];
+        if (!rs.solved) {
+            timings_.reference_s += secondsSince(t0);
+            rec.reject_reason = restStrainFailureName(rs.failure);
+            rec.failed_variant = "reference";
+            rec.reject_detail = "rest strains: " + rs.detail;
+            return rec;
+        }
+        reference_start = rs.rest;
+    }
+    const VariantOutcome reference = solveVariant(system, rec.model, reference_start);
     timings_.reference_s += secondsSince(t0);
     ++timings_.variants_solved;
     timings_.zone_s += reference.zone_s;
@@ -143,22 +191,36 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(
     // The approaches, each from the lengths at the reference rest, in order; the first
     // failure rejects the candidate and the rest are not solved.
     const std::vector<std::string> names = approachNames(study_);
-    const std::vector<std::vector<double>> slack = slack_of(rec.rest_length_mm);
+    const std::vector<SlackRequest> requests = requests_of(rec.rest_length_mm);
     const RestFlexion reference_rest = restFlexion(reference);
     const std::vector<double> moments = loadSteps(rec.model.load);
     const bool free_joint = rec.model.joint.type == JointType::Free;
     t0 = Clock::now();
     for (size_t k = 0; k < names.size(); ++k) {
-        JointForces& forces = system.updForces();
-        for (int i = 0; i < n_lig; ++i) forces.setSlackLength(i, slack[k][i]);
-        const VariantOutcome approach = solveVariant(system, rec.model);
+        std::string reason, detail;
+        Pose approach_start;
+        const bool slack_set = setRequestedSlack(system, rec, requests[k], approach_start, reason, detail);
+        std::vector<double> slack(n_lig);
+        for (int i = 0; i < n_lig; ++i) slack[i] = system.forces().ligament(i).slack_mm;
+        if (!slack_set) {
+            rec.approach_zone.emplace_back();
+            rec.approach_rest.emplace_back();
+            rec.approach_slack_mm.push_back(slack);
+            rec.approach_stats.emplace_back();
+            rec.approaches.emplace_back();
+            rec.reject_reason = reason;
+            rec.failed_variant = names[k];
+            rec.reject_detail = detail;
+            break;
+        }
+        const VariantOutcome approach = solveVariant(system, rec.model, approach_start);
         ++timings_.variants_solved;
         timings_.zone_s += approach.zone_s;
         timings_.zones += approach.zone.exists;
         rec.approach_zone.push_back(approach.zone);
         rec.approach_rest.push_back(approach.zone.lo.empty() ? std::vector<double>{}
                                                              : zoneCoordinates(approach.rest, free_joint));
-        rec.approach_slack_mm.push_back(slack[k]);
+        rec.approach_slack_mm.push_back(std::move(slack));
         rec.approach_stats.push_back(approach.stats);
         rec.approaches.push_back(approach.curve);
         rec.solves += approach.stats.solves;

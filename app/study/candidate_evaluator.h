@@ -48,10 +48,15 @@ public:
 
 private:
     CandidateRecord timed(const std::function<CandidateRecord()>& evaluate);
-    // `gen` generated; `slack(l0)` gives the approaches' slack lengths.
+    // `gen` generated; `requests(l0)` gives what the approaches ask for.
     CandidateRecord evaluateUntimed(
         int run, int index, GeneratedCandidate gen,
-        const std::function<std::vector<std::vector<double>>(const std::vector<double>&)>& slack);
+        const std::function<std::vector<SlackRequest>(const std::vector<double>&)>& requests);
+    // Sets the slack lengths a request asks for in `system` (solving for them where it
+    // must) and where the variant's rest is to be solved from: false with the reason and
+    // detail of a failed solve.
+    bool setRequestedSlack(AnkleSystem& system, const CandidateRecord& rec, const SlackRequest& request, Pose& start,
+                           std::string& reason, std::string& detail);
     AnkleSystem& systemFor(const ModelDescription& model);
 
     const StudyDescription& study_;

@@ -98,9 +98,17 @@ GeneratedCandidate generateWith(const StudyDescription& study, int run_index, Un
         p.sphere(pair.first);
         p.sphere(pair.second);
     }
+    const ReferencePrestrain& targets = study.reference_prestrain;
     for (Ligament& l : c.model.ligaments) {
         const double rest_mm = referenceLength(c.model, l);
-        const double slack_mm = rest_mm * slackFactorEq2(run.m, source.next(l.name + " slack factor"));
+        double slack_mm = 0;
+        if (targets.rest_strain) {
+            const double strain = targets.strainFor(source.next(l.name + " rest strain"));
+            c.rest_strain_target.push_back(strain);
+            slack_mm = rest_mm / (1 + strain);
+        } else {
+            slack_mm = rest_mm * slackFactorEq2(run.m, source.next(l.name + " slack factor"));
+        }
         l.slack_kind = SlackKind::Length;
         l.slack_value = slack_mm;
         c.rest_length_mm.push_back(rest_mm);
@@ -114,13 +122,19 @@ GeneratedCandidate generateWith(const StudyDescription& study, int run_index, Un
     return c;
 }
 
-std::vector<std::vector<double>> approachSlackWith(const StudyDescription& study, int run_index, UniformSource& source,
-                                                   const std::vector<double>& l0_mm) {
+std::vector<SlackRequest> approachRequestsWith(const StudyDescription& study, int run_index, UniformSource& source,
+                                               const std::vector<double>& l0_mm) {
     const StudyRun& run = study.runs.at(run_index);
     const std::function<double()> uniform01 = [&source] { return source.next("Eq. (2) of the approaches"); };
     const ApproachInput in{l0_mm, run.m, uniform01};
+    std::vector<SlackRequest> out;
+    for (const ApproachDescription& a : study.approaches) approachKind(a).requests(a, in, out);
+    return out;
+}
+
+std::vector<std::vector<double>> slackLengthsOf(std::vector<SlackRequest> requests) {
     std::vector<std::vector<double>> out;
-    for (const ApproachDescription& a : study.approaches) approachKind(a).slackLengths(a, in, out);
+    for (SlackRequest& r : requests) out.push_back(std::move(r.slack_mm));
     return out;
 }
 
@@ -132,11 +146,16 @@ GeneratedCandidate generateCandidate(const StudyDescription& study, int run_inde
     return generateWith(study, run_index, source);
 }
 
-std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
-                                                      const std::vector<double>& l0_mm) {
+std::vector<SlackRequest> approachRequests(const StudyDescription& study, int run_index, int index,
+                                           const std::vector<double>& l0_mm) {
     CandidateRandom rng(study.runs.at(run_index).seed, run_index, index, RandomStream::Approaches);
     StreamSource source(rng);
-    return approachSlackWith(study, run_index, source, l0_mm);
+    return approachRequestsWith(study, run_index, source, l0_mm);
+}
+
+std::vector<std::vector<double>> approachSlackLengths(const StudyDescription& study, int run_index, int index,
+                                                      const std::vector<double>& l0_mm) {
+    return slackLengthsOf(approachRequests(study, run_index, index, l0_mm));
 }
 
 GeneratedCandidate generateCandidateFrom(const StudyDescription& study, int run, const std::vector<double>& model_u) {
@@ -144,11 +163,17 @@ GeneratedCandidate generateCandidateFrom(const StudyDescription& study, int run,
     return generateWith(study, run, source);
 }
 
+std::vector<SlackRequest> approachRequestsFrom(const StudyDescription& study, int run,
+                                               const std::vector<double>& approach_u,
+                                               const std::vector<double>& l0_mm) {
+    GivenSource source(approach_u);
+    return approachRequestsWith(study, run, source, l0_mm);
+}
+
 std::vector<std::vector<double>> approachSlackLengthsFrom(const StudyDescription& study, int run,
                                                           const std::vector<double>& approach_u,
                                                           const std::vector<double>& l0_mm) {
-    GivenSource source(approach_u);
-    return approachSlackWith(study, run, source, l0_mm);
+    return slackLengthsOf(approachRequestsFrom(study, run, approach_u, l0_mm));
 }
 
 InputGroups candidateInputGroups(const StudyDescription& study) {
@@ -157,7 +182,7 @@ InputGroups candidateInputGroups(const StudyDescription& study) {
     generateWith(study, 0, model);
     out.model = std::move(model.groups);
     GroupRecorder approaches;
-    approachSlackWith(study, 0, approaches, std::vector<double>(study.base.ligaments.size(), 1.0));
+    approachRequestsWith(study, 0, approaches, std::vector<double>(study.base.ligaments.size(), 1.0));
     out.approach = std::move(approaches.groups);
     return out;
 }

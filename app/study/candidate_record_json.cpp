@@ -162,7 +162,9 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
         w.key("insertion_mm");
         writePoint(w, l.insertion.point_mm);
         for (const ParameterSpec* p : recordedParameters(l)) w.field(parameterKey(*p), l.parameters.at(p->name));
-        w.field("slack_mm", r.slack_mm.at(i)).endObject();
+        w.field("slack_mm", r.slack_mm.at(i));
+        if (!r.rest_strain_target.empty()) w.field("rest_strain_target", r.rest_strain_target.at(i));
+        w.endObject();
     }
     w.endArray();
     w.key("contacts").beginArray();
@@ -267,7 +269,9 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         l.slack_kind = SlackKind::Length;
         l.slack_value = lv.at("slack_mm").asNumber();
         r.slack_mm.push_back(l.slack_value);
+        if (const JsonValue* t = lv.find("rest_strain_target")) r.rest_strain_target.push_back(t->asNumber());
     }
+    if (!r.rest_strain_target.empty()) checkSize(r.rest_strain_target.size(), ligaments.size(), "rest_strain_target");
     const std::vector<JsonValue>& contacts = v.at("contacts").asArray();
     checkSize(contacts.size(), r.model.contacts.size(), "contacts");
     for (size_t i = 0; i < contacts.size(); ++i) {

@@ -58,8 +58,10 @@ bool sameDescription(const StudyDescription& a, const StudyDescription& b) {
     return a.name == b.name && a.source_file == b.source_file && a.base_model_file == b.base_model_file &&
            sameApproaches(a.approaches, b.approaches) && a.perturb_geometry == b.perturb_geometry &&
            a.perturb_materials == b.perturb_materials && a.perturb_radii == b.perturb_radii &&
-           sameRuns(a.runs, b.runs) && writeModelString(a.base) == writeModelString(b.base) &&
-           a.base.source_file == b.base.source_file;
+           a.reference_prestrain.rest_strain == b.reference_prestrain.rest_strain &&
+           a.reference_prestrain.min == b.reference_prestrain.min &&
+           a.reference_prestrain.max == b.reference_prestrain.max && sameRuns(a.runs, b.runs) &&
+           writeModelString(a.base) == writeModelString(b.base) && a.base.source_file == b.base.source_file;
 }
 
 }  // namespace

@@ -56,6 +56,9 @@ struct CandidateRecord {
 
     // Added for the records: everything below is written to candidates.jsonl and read back.
     std::vector<double> rest_length_mm;  // l0 per ligament at the reference rest
+    // With <reference_prestrain>: the drawn target strain per ligament at the reference
+    // rest (`slack_mm` solved to hold them); empty with Eq. (2).
+    std::vector<double> rest_strain_target;
     // The rest location's out-of-plane part, for a free joint (zero for a planar one).
     double rest_inversion_deg = 0, rest_internal_rotation_deg = 0, rest_z_mm = 0;
     std::vector<std::vector<double>> approach_slack_mm;  // per approach evaluated, per ligament

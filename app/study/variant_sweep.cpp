@@ -23,8 +23,8 @@ void count(SolverStats& s, const Equilibrium& e) {
 
 }  // namespace
 
-VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model) {
-    const SweepResult sweep = solveSweep(system, model.load, model.solver);
+VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, const Pose& start) {
+    const SweepResult sweep = solveSweep(system, model.load, model.solver, start);
     VariantOutcome out;
     out.rest = sweep.rest.pose;
     out.zone.exists = sweep.zone.exists;

@@ -20,7 +20,8 @@ struct VariantOutcome {
     std::string detail;  // where: "rest location" or "M = -4.8 N*m"
 };
 
-// Solves the variant whose slack lengths `system` holds now, with the model's load and solver settings.
-VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model);
+// Solves the variant whose slack lengths `system` holds now, with the model's load and
+// solver settings, its rest from `start` (model/load_sweep.h).
+VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, const Pose& start = Pose{});
 
 }  // namespace ankle

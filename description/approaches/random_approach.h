@@ -8,7 +8,7 @@
 
 namespace ankle {
 
-class RandomApproach final : public ApproachKind {
+class RandomApproach final : public GivenSlackApproach {
 public:
     const KindSpec& spec() const override;
     std::vector<std::string> generators() const override { return {"eq2"}; }

@@ -8,7 +8,7 @@
 
 namespace ankle {
 
-class ReferenceStrainApproach final : public ApproachKind {
+class ReferenceStrainApproach final : public GivenSlackApproach {
 public:
     const KindSpec& spec() const override;
     const ParameterSpec* ligamentValue() const override;

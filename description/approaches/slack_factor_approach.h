@@ -6,7 +6,7 @@
 
 namespace ankle {
 
-class SlackFactorApproach final : public ApproachKind {
+class SlackFactorApproach final : public GivenSlackApproach {
 public:
     const KindSpec& spec() const override;
     void slackLengths(const ApproachDescription& a, const ApproachInput& in,
