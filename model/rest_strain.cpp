@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cstdio>
 
@@ -56,10 +57,33 @@ private:
 constexpr double kMaxRotation_rad = 0.05;  // ≈ 2.9° per Newton step
 constexpr double kMaxTranslation_mm = 0.5;
 
-bool anyContactTouches(const JointForces& forces, const Pose& q) {
-    for (const CentralElement& e : forces.elements())
-        if (e.kind == ElementKind::Contact && e.at(e.distance(q)).tension_N != 0) return true;
-    return false;
+// Why the ligaments (and any external load) at pose q, residual g, are not held: can
+// contact forces along the contacts' lines balance them (least squares, minimum norm), and
+// do they then push, as contacts can, or pull?
+RestStrainFailure physicalCause(const JointForces& forces, const MotionMap& H, const Pose& q, const GenVector& g) {
+    const int n = static_cast<int>(H.cols());
+    GenVector w = g;  // everything but the contacts
+    std::vector<GenVector> push;
+    for (const CentralElement& e : forces.elements()) {
+        if (e.kind != ElementKind::Contact) continue;
+        const Eigen::Vector3d r = q.R * e.on_moving_mm;
+        const Eigen::Vector3d d = r + q.p_mm - e.on_fixed_mm;
+        const Eigen::Vector3d u = d / d.norm();
+        Vector6
+            unit;  // the wrench of a unit tension: a socket's contact draws the centres together, a convex pair's pushes them apart
+        unit << -r.cross(u), -u;
+        if (!e.hertz.ball_in_socket) unit = -unit;
+        push.push_back(H.transpose() * unit);
+        w -= -e.at(d.norm()).tension_N * (e.hertz.ball_in_socket ? -1.0 : 1.0) * push.back();
+    }
+    if (push.empty()) return RestStrainFailure::ContactsWouldPull;
+    Eigen::MatrixXd N(n, static_cast<int>(push.size()));
+    for (size_t c = 0; c < push.size(); ++c) N.col(static_cast<int>(c)) = push[c];
+    const Eigen::VectorXd lambda = N.completeOrthogonalDecomposition().solve(-Eigen::VectorXd(w));
+    const double unbalanced = (Eigen::VectorXd(w) + N * lambda).norm();
+    if (unbalanced > 1e-6 * std::max(1.0, w.norm())) return RestStrainFailure::LigamentsUnbalanced;
+    if (lambda.minCoeff() < -1e-9 * std::max(1.0, lambda.norm())) return RestStrainFailure::ContactsWouldPull;
+    return RestStrainFailure::NoConvergence;  // pushing contacts could hold them: a rest the solve did not reach
 }
 
 }  // namespace
@@ -100,7 +124,7 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
     GenVector g, gp;
     GenMatrix J, Jp;
     G.at(q, g, &J);
-    bool stalled = false;
+    double last_ratio = 1;  // |g| after the last accepted step over |g| before it
     for (;; ++out.iterations) {
         if (!g.allFinite()) break;
         if (GeneralizedLoads::residualNorm(g) < solver.tolerance) {
@@ -120,6 +144,7 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
             const Pose p = loads.displaced(q, t * du);
             G.at(p, gp, &Jp);  // with the Jacobian: the full step is nearly always taken
             if (gp.allFinite() && gp.squaredNorm() < (1 - 1e-4 * t) * g.squaredNorm()) {
+                last_ratio = gp.norm() / g.norm();
                 q = p;
                 g = gp;
                 J = Jp;
@@ -128,7 +153,7 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
             }
         }
         if (!accepted) {
-            stalled = du.allFinite();
+            last_ratio = 1;
             break;
         }
     }
@@ -142,15 +167,23 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
     std::snprintf(residual, sizeof residual, "%.3g", out.residual);
     const std::string where = std::string(" (no rest found: residual ") + residual + " after " +
                               std::to_string(out.iterations) + " Newton steps)";
-    if (!stalled) {
-        out.failure = RestStrainFailure::NoConvergence;
-        out.detail = "the joint solve of the rest strains did not converge" + where;
-    } else if (anyContactTouches(forces, q)) {
-        out.failure = RestStrainFailure::LigamentsUnbalanced;
-        out.detail = "the ligaments cannot be balanced at these rest strains" + where;
-    } else {
-        out.failure = RestStrainFailure::ContactsWouldPull;
-        out.detail = "the contacts would have to pull to hold these rest strains" + where;
+    // Still converging fast when the steps ran out (or numbers went non-finite): no
+    // convergence. Otherwise the iteration stalled or crawled: why, at the pose it reached.
+    const bool converging = !g.allFinite() || last_ratio < 0.5;
+    out.failure = converging ? RestStrainFailure::NoConvergence : physicalCause(forces, loads.motionMap(), q, g);
+    switch (out.failure) {
+        case RestStrainFailure::ContactsWouldPull:
+            out.detail = "the contacts would have to pull to hold these rest strains" + where;
+            break;
+        case RestStrainFailure::LigamentsUnbalanced:
+            out.detail =
+                "the ligaments cannot be balanced at these rest strains: no contact force along the "
+                "contacts' lines holds them" +
+                where;
+            break;
+        default:
+            out.failure = RestStrainFailure::NoConvergence;
+            out.detail = "the joint solve of the rest strains did not converge" + where;
     }
     return out;
 }

@@ -17,11 +17,12 @@
 
 namespace ankle {
 
-// Why no rest holds the strains: the Newton iteration stalled at a pose where the
-// residual cannot be reduced (no root near) with no contact touching, so that only a
-// contact pulling could hold the ligaments (ContactsWouldPull), or with contacts pushing
-// that still cannot balance them (LigamentsUnbalanced); or it ran out of iterations or
-// into non-finite numbers before it got there (NoConvergence).
+// Why no rest holds the strains. When the iteration stalls or crawls (its last step cut
+// |G| by less than half), the pose it reached says: no force along the contacts' lines can
+// balance the ligaments there (LigamentsUnbalanced: a moment about the sphere centres,
+// say), or it can, but only with a contact pulling (ContactsWouldPull). NoConvergence: the
+// steps ran out while |G| still fell fast, the numbers went non-finite, or pushing
+// contacts could hold the ligaments at that pose and the solve did not get there.
 enum class RestStrainFailure { None, ContactsWouldPull, LigamentsUnbalanced, NoConvergence };
 
 // "contacts_would_pull", "ligaments_unbalanced", "no_convergence" (the study's reject

@@ -88,5 +88,75 @@ TEST(RestStrain, ReaderTakesRestStrainAndTheWriterKeepsIt) {
     EXPECT_EQ(again.ligaments[0].slack_value, 0.02);
 }
 
+// --- Where no rest holds the strains, the failure says which cause ----------------------
+
+TEST(RestStrainFailure, OutOfNewtonStepsIsNoConvergence) {
+    // One step fewer than 2 % on every ligament needs: stopped while still converging.
+    ModelDescription model = withRestStrains(std::vector<double>(6, 0.02));
+    AnkleSystem solved(model);
+    const int needed = solveRestStrains(solved, model).iterations;
+    ASSERT_GE(needed, 2);
+    model.solver.max_newton_iterations = needed - 1;
+    AnkleSystem system(model);
+    const RestStrainSolution rs = solveRestStrains(system, model);
+    EXPECT_FALSE(rs.solved);
+    EXPECT_EQ(rs.failure, RestStrainFailure::NoConvergence);
+    EXPECT_STREQ(restStrainFailureName(rs.failure), "no_convergence");
+    EXPECT_NE(rs.detail.find("did not converge"), std::string::npos) << rs.detail;
+    EXPECT_NE(rs.detail.find("after " + std::to_string(needed - 1) + " Newton steps"), std::string::npos) << rs.detail;
+}
+
+TEST(RestStrainFailure, ALigamentPullingTheSegmentOffItsContactsNeedsContactsThatPull) {
+    // Convex–convex contacts (a ball in a socket holds every way) touching at the reference
+    // pose, and one ligament, taut, on the line of the sphere centres below the talus,
+    // pulling it off them: only contacts that pull could hold it.
+    ModelDescription model = withRestStrains({0.02});
+    model.ligaments.resize(1);
+    for (ContactPair& c : model.contacts) {
+        c.first.concave = false;
+        c.first.centre_mm.head<2>() = Eigen::Vector2d(0, 31);
+        c.first.radius_mm = 30;
+        c.second.centre_mm.head<2>() = Eigen::Vector2d(0, -20);
+        c.second.radius_mm = 21;
+    }
+    model.ligaments[0].origin.point_mm = {0, -80, -15};
+    model.ligaments[0].insertion.point_mm = {0, -30, -15};
+    AnkleSystem system(model);
+    const RestStrainSolution rs = solveRestStrains(system, model);
+    EXPECT_FALSE(rs.solved);
+    EXPECT_EQ(rs.failure, RestStrainFailure::ContactsWouldPull) << rs.detail;
+    EXPECT_STREQ(restStrainFailureName(rs.failure), "contacts_would_pull");
+    EXPECT_NE(rs.detail.find("the contacts would have to pull"), std::string::npos) << rs.detail;
+}
+
+TEST(RestStrainFailure, LigamentsPressingTheSegmentIntoItsSocketWithAMomentAreUnbalanced) {
+    // Two taut ligaments both in front of the socket, pulling the talus up into it: the
+    // contacts push back, but their forces pass through the sphere centres and cannot
+    // take the ligaments' moment about them.
+    ModelDescription model = withRestStrains({0.3, 0.3}, 1.5);
+    model.ligaments[0].origin.point_mm = {30, 40, -15};
+    model.ligaments[0].insertion.point_mm = {30, -4, -15};
+    model.ligaments[1].origin.point_mm = {35, 40, -15};
+    model.ligaments[1].insertion.point_mm = {35, -4, -15};
+    AnkleSystem system(model);
+    const RestStrainSolution rs = solveRestStrains(system, model);
+    EXPECT_FALSE(rs.solved);
+    EXPECT_EQ(rs.failure, RestStrainFailure::LigamentsUnbalanced) << rs.detail;
+    EXPECT_STREQ(restStrainFailureName(rs.failure), "ligaments_unbalanced");
+    EXPECT_NE(rs.detail.find("the ligaments cannot be balanced"), std::string::npos) << rs.detail;
+}
+
+// The analytic Jacobian of the joint solve converges as Newton does: quadratically, in a
+// few steps, on the reference ankle.
+TEST(RestStrain, ConvergesInFewNewtonSteps) {
+    const ModelDescription model = withRestStrains({0.02, 0.01, 0.03, 0.0, 0.02, 0.04});
+    AnkleSystem system(model);
+    const RestStrainSolution rs = solveRestStrains(system, model);
+    ASSERT_TRUE(rs.solved) << rs.detail;
+    EXPECT_LE(rs.iterations, 8);
+    EXPECT_EQ(rs.failure, RestStrainFailure::None);
+    EXPECT_TRUE(rs.detail.empty());
+}
+
 }  // namespace
 }  // namespace ankle
