@@ -7,6 +7,7 @@
 
 #include "description/joint_types.h"
 #include "description/ligament_laws.h"
+#include "description/reference_prestrain.h"
 #include "description/slack_length.h"
 
 namespace ankle {
@@ -36,6 +37,12 @@ TEST(FormatDocs, TheSlackKindsTableIsTheSpec) {
 
 TEST(FormatDocs, TheJointTypesTableIsTheSpec) {
     const std::string text = jointTypesMarkdown();
+    EXPECT_NE(readme().find(text), std::string::npos) << "xml/README.md should contain, verbatim:\n" << text;
+}
+
+TEST(FormatDocs, TheReferencePrestrainTableIsTheSpec) {
+    const std::string text = referencePrestrainMarkdown();
+    EXPECT_NE(readme().find("### `<reference_prestrain>` (optional)"), std::string::npos);
     EXPECT_NE(readme().find(text), std::string::npos) << "xml/README.md should contain, verbatim:\n" << text;
 }
 
