@@ -70,6 +70,7 @@ target_sources(ankle_app PRIVATE
   report/statistics_tables.cpp
   report/statistics_figures.cpp
   report/sensitivity_figure.cpp
+  report/calibration_figure.cpp
   report/gnuplot.cpp
   report/study_report.cpp
 )

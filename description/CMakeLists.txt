@@ -16,4 +16,4 @@ target_link_libraries(ankle_description PUBLIC Eigen3::Eigen)
 # The prestrain approach kinds (description/approaches/), one file each, and their registry.
 target_sources(ankle_description PRIVATE approach_kinds.cpp approaches/slack_factor_approach.cpp
                                          approaches/reference_strain_approach.cpp approaches/random_approach.cpp
-                                         approaches/rest_strain_approach.cpp)
+                                         approaches/rest_strain_approach.cpp approaches/calibrated_approach.cpp)

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "description/approaches/calibrated_approach.h"
 #include "description/approaches/random_approach.h"
 #include "description/approaches/reference_strain_approach.h"
 #include "description/approaches/rest_strain_approach.h"
@@ -35,7 +36,9 @@ const std::vector<const ApproachKind*>& approachKinds() {
     static const ReferenceStrainApproach reference_strain;
     static const RandomApproach random;
     static const RestStrainApproach rest_strain;
-    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random, &rest_strain};
+    static const CalibratedApproach calibrated;
+    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random, &rest_strain,
+                                                           &calibrated};
     return kinds;
 }
 

@@ -31,6 +31,8 @@ ankle_test(test_reference_strain_approach approaches/test_reference_strain_appro
 ankle_test(test_random_approach approaches/test_random_approach.cpp)
 ankle_test(test_rest_strain_approach approaches/test_rest_strain_approach.cpp)
 ankle_test(test_study_rest_strain test_study_rest_strain.cpp)
+ankle_test(test_calibrated_approach approaches/test_calibrated_approach.cpp)
+ankle_test(test_study_calibrated test_study_calibrated.cpp)
 # Bad input and solver failures through the command line (issue 4): python3 scripts that
 # run the built program on tests/invalid/ and on a model that cannot be solved.
 find_package(Python3 COMPONENTS Interpreter)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/common/output_files.h"
+#include "app/report/calibration_figure.h"
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
@@ -86,6 +87,7 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     const std::vector<const CandidateRecord*> sorted = sortedRecords(records, rows);
     std::vector<FigurePlan> plans = studyFigurePlans(study, summary, rows, sorted);
     for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
+    for (FigurePlan& plan : calibrationFigurePlans(study, rows, sorted)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;

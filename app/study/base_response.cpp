@@ -18,6 +18,14 @@ Curve baseModelResponse(const StudyDescription& study) {
     return solveVariant(system, study.base, start).curve;
 }
 
+std::vector<double> baseSlackLengths_mm(const StudyDescription& study) {
+    AnkleSystem system(study.base);
+    if (hasRestStrains(study.base) && !solveRestStrains(system, study.base).solved) return {};
+    std::vector<double> out;
+    for (int i = 0; i < system.forces().ligamentCount(); ++i) out.push_back(system.forces().ligament(i).slack_mm);
+    return out;
+}
+
 std::vector<double> loadMoments_Nm(const StudyDescription& study) {
     std::vector<double> m;
     for (int k = 0; k < study.base.load.steps; ++k) m.push_back(study.base.load.momentAt(k));

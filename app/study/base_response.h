@@ -11,6 +11,10 @@ namespace ankle {
 // empty if it does not solve.
 Curve baseModelResponse(const StudyDescription& study);
 
+// The base model's slack lengths [mm] per ligament, rest strains solved with its rest; the
+// start of a calibrated approach's fit. Empty if its rest strains have no rest.
+std::vector<double> baseSlackLengths_mm(const StudyDescription& study);
+
 // The sweep moments [N·m] of the base model's load steps.
 std::vector<double> loadMoments_Nm(const StudyDescription& study);
 

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "app/study/base_response.h"
 #include "app/study/candidate_generator.h"
 #include "app/study/error_metric.h"
 #include "app/study/variant_sweep.h"
+#include "model/calibration.h"
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
 #include "model/rest_strain.h"
@@ -115,9 +117,38 @@ bool CandidateEvaluator::setRequestedSlack(AnkleSystem& system, const CandidateR
             detail = "rest strains: " + rs.detail;
             return false;
         }
-        case SlackRule::Calibrated: break;
+        case SlackRule::Calibrated: {
+            // The candidate's geometry and materials with the nominal slack lengths as the
+            // start, fitted to its reference curve at every load step.
+            if (base_slack_mm_.empty()) base_slack_mm_ = baseSlackLengths_mm(study_);
+            if (base_slack_mm_.empty()) {
+                reason = "no_convergence";
+                detail = "calibration: the base model's rest strains have no rest to start from";
+                return false;
+            }
+            ModelDescription start = rec.model;
+            for (int i = 0; i < n_lig; ++i) {
+                start.ligaments[i].slack_kind = SlackKind::Length;
+                start.ligaments[i].slack_value = base_slack_mm_[i];
+            }
+            std::vector<CurvePoint> curve;
+            for (size_t k = 0; k < rec.reference.dtheta_deg.size(); ++k)
+                curve.push_back({rec.model.load.momentAt(static_cast<int>(k)), rec.reference.dtheta_deg[k]});
+            try {
+                const CalibrationResult fit = calibrateSlackLengths(start, curve);
+                if (fit.evaluated) {
+                    for (int i = 0; i < n_lig; ++i) forces.setSlackLength(i, fit.slack_mm.at(i));
+                    return true;
+                }
+                detail = "calibration: " + fit.status;
+            } catch (const std::invalid_argument& e) {
+                detail = std::string("calibration: ") + e.what();
+            }
+            reason = "no_convergence";
+            return false;
+        }
     }
-    throw std::invalid_argument("the study cannot solve for calibrated slack lengths");
+    return false;
 }
 
 CandidateRecord CandidateEvaluator::evaluateUntimed(

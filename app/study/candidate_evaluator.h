@@ -60,6 +60,7 @@ private:
     AnkleSystem& systemFor(const ModelDescription& model);
 
     const StudyDescription& study_;
+    std::vector<double> base_slack_mm_;  // the calibrated approaches' start, found when first needed
     std::unique_ptr<AnkleSystem> system_;
     EvaluatorTimings timings_;
 };

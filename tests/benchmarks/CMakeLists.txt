@@ -10,3 +10,4 @@ target_compile_definitions(bench_statics_3d PRIVATE ANKLE_SOURCE_DIR="${PROJECT_
 ankle_benchmark(bench_response_table bench_response_table.cpp)
 ankle_benchmark(bench_neutral_zone bench_neutral_zone.cpp)
 ankle_benchmark(bench_calibration bench_calibration.cpp)
+ankle_benchmark(bench_rest_strain bench_rest_strain.cpp)

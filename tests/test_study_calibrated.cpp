@@ -1,0 +1,77 @@
+// The calibrated approach in the study (issue 9, item 3): each candidate's slack lengths
+// fitted to its own reference curve, from the nominal model's; its error bounds the other
+// approaches' from below; Table 3 shows it and the report draws the slack-length recovery.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/study/base_response.h"
+#include "app/study/candidate_evaluator.h"
+#include "app/study/study_runner.h"
+#include "description/approach_kinds.h"
+#include "xml/study_reader.h"
+
+namespace ankle {
+namespace {
+
+namespace fs = std::filesystem;
+
+StudyDescription calibratedStudy() {
+    return readStudyFile(std::string(ANKLE_SOURCE_DIR) + "/xml/study_calibrated.xml");
+}
+
+TEST(CalibratedApproachInTheStudy, NoOtherApproachComesCloserThanTheFit) {
+    const StudyDescription s = calibratedStudy();
+    const std::vector<std::string> names = approachVariantNames(s.approaches);
+    ASSERT_EQ(names.back(), "calibrated");
+    const size_t k = names.size() - 1;
+    const std::vector<double> start = baseSlackLengths_mm(s);
+    ASSERT_EQ(start.size(), 6u);
+    CandidateEvaluator evaluator(s);
+    for (int j = 0; j < 2; ++j) {
+        const CandidateRecord r = evaluator.evaluate(0, j);
+        ASSERT_TRUE(r.accepted) << r.reject_reason << ": " << r.reject_detail;
+        for (size_t a = 0; a < k; ++a) EXPECT_LE(r.error_deg[k], r.error_deg[a] + 1e-9) << j << " " << names[a];
+        // The fit reproduces the curve the candidate's own slack lengths give.
+        EXPECT_LT(r.error_deg[k], 1e-3) << j;
+        // It moved from the nominal slack lengths, towards the candidate's own.
+        double moved = 0, to_true_before = 0, to_true_after = 0;
+        for (size_t i = 0; i < 6; ++i) {
+            moved += std::abs(r.approach_slack_mm[k][i] - start[i]);
+            to_true_before += std::abs(start[i] - r.slack_mm[i]);
+            to_true_after += std::abs(r.approach_slack_mm[k][i] - r.slack_mm[i]);
+        }
+        EXPECT_GT(moved, 1e-3);
+        EXPECT_LT(to_true_after, to_true_before);
+    }
+}
+
+TEST(CalibratedApproachInTheStudy, Table3ShowsItAndTheReportDrawsTheRecovery) {
+    const StudyDescription s = calibratedStudy();
+    const fs::path dir = fs::temp_directory_path() / ("ankle_calibrated_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    StudyRunOptions o;
+    o.out_dir = dir.string();
+    o.models = 1;
+    o.threads = 2;
+    o.progress = false;
+    o.report = true;
+    ASSERT_TRUE(runStudy(s, o).summarized);
+    std::ifstream in(dir / "report.md");
+    std::stringstream md;
+    md << in.rdbuf();
+    const std::string report = md.str();
+    const std::string table3 = report.substr(report.find("## Table 3"));
+    EXPECT_NE(table3.find("| calibrated [deg] |"), std::string::npos);
+    EXPECT_NE(report.find("Slack lengths recovered by calibration: calibrated"), std::string::npos);
+    if (report.find("figures/slack_recovery.") != std::string::npos) {
+        EXPECT_TRUE(fs::exists(dir / "figures/slack_recovery.png") || fs::exists(dir / "figures/slack_recovery.svg"));
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ankle
