@@ -66,8 +66,9 @@ TEST(CalibratedApproachInTheStudy, Table3ShowsItAndTheReportDrawsTheRecovery) {
     const std::string report = md.str();
     const std::string table3 = report.substr(report.find("## Table 3"));
     EXPECT_NE(table3.find("| calibrated [deg] |"), std::string::npos);
-    EXPECT_NE(report.find("Slack lengths recovered by calibration: calibrated"), std::string::npos);
-    if (report.find("figures/slack_recovery.") != std::string::npos) {
+    if (report.find("Figures were skipped") == std::string::npos) {  // gnuplot is there
+        EXPECT_NE(report.find("### Slack lengths recovered by calibration: calibrated"), std::string::npos);
+        EXPECT_NE(report.find("](figures/slack_recovery."), std::string::npos);
         EXPECT_TRUE(fs::exists(dir / "figures/slack_recovery.png") || fs::exists(dir / "figures/slack_recovery.svg"));
     }
     fs::remove_all(dir);
