@@ -186,7 +186,8 @@ TEST(DeclaredApproaches, BadDeclarationsAreRefusedAtTheirLine) {
          "    </approach>\n  ",
          "s.xml:6: approach 'lit': strain of 'CF' must be > -1 (got -1)"},
         {">\n    <approach name=\"a\"/>\n  ",
-         "s.xml:5: approach 'a' has no kind: give one of slack_factor, reference_strain, random, rest_strain, calibrated"},
+         "s.xml:5: approach 'a' has no kind: give one of slack_factor, reference_strain, random, rest_strain, "
+         "calibrated"},
         {">\n    <approach name=\"a\" slack_factor=\"1\" random=\"eq2\"/>\n  ",
          "s.xml:5: approach 'a' has two kinds, slack_factor and random: give exactly one"},
         {">\n    <approach name=\"a\" slack_factor=\"0\"/>\n  ",
