@@ -71,6 +71,7 @@ target_sources(ankle_app PRIVATE
   report/statistics_figures.cpp
   report/sensitivity_figure.cpp
   report/sensitivity_section.cpp
+  report/calibration_figure.cpp
   report/gnuplot.cpp
   report/study_report.cpp
 )

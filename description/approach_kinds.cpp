@@ -3,8 +3,10 @@
 #include <set>
 #include <stdexcept>
 
+#include "description/approaches/calibrated_approach.h"
 #include "description/approaches/random_approach.h"
 #include "description/approaches/reference_strain_approach.h"
+#include "description/approaches/rest_strain_approach.h"
 #include "description/approaches/slack_factor_approach.h"
 #include "description/input_error.h"
 
@@ -26,7 +28,10 @@ const std::vector<const ApproachKind*>& approachKinds() {
     static const SlackFactorApproach slack_factor;
     static const ReferenceStrainApproach reference_strain;
     static const RandomApproach random;
-    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random};
+    static const RestStrainApproach rest_strain;
+    static const CalibratedApproach calibrated;
+    static const std::vector<const ApproachKind*> kinds = {&slack_factor, &reference_strain, &random, &rest_strain,
+                                                           &calibrated};
     return kinds;
 }
 

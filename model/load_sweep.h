@@ -29,9 +29,12 @@ struct SweepResult {
     int solves_ = 0;
 };
 
-// Solves the rest and the sweep of `load` on `system` with `settings`; `eigenvalues` as
-// for StaticsSolver (the study asks for WhenUndecided: it keeps no eigenvalue).
+// Solves the rest and the sweep of `load` on `system` with `settings`. The rest is solved
+// from `start`: the reference pose, or a rest already found (model/rest_strain.h's, whose
+// slack lengths are set for it, so that the sweep leaves from that equilibrium and not
+// from another one the same slack lengths may have). `eigenvalues` as for StaticsSolver
+// (the study asks for WhenUndecided: it keeps no eigenvalue).
 SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettings& settings,
-                       EigenvalueReport eigenvalues = EigenvalueReport::Always);
+                       const Pose& start = Pose{}, EigenvalueReport eigenvalues = EigenvalueReport::Always);
 
 }  // namespace ankle

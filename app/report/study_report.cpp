@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/common/output_files.h"
+#include "app/report/calibration_figure.h"
 #include "app/report/figure_writer.h"
 #include "app/report/report_rows.h"
 #include "app/report/report_tables.h"
@@ -91,6 +92,7 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
     for (FigurePlan& plan : statisticsFigurePlans(rows, sorted)) plans.push_back(std::move(plan));
     const std::vector<SensitivityFound> sensitivity = findSensitivityAnalyses(dir, study.name, study.source_file);
     for (FigurePlan& plan : sensitivityFigurePlans(sensitivity)) plans.push_back(std::move(plan));
+    for (FigurePlan& plan : calibrationFigurePlans(study, rows, sorted)) plans.push_back(std::move(plan));
 
     const GnuplotTerminal term = probeGnuplot(fig_dir);
     std::vector<FigureOutcome> figures;

@@ -1,12 +1,29 @@
 #include "app/study/base_response.h"
 
 #include "app/study/variant_sweep.h"
+#include "model/rest_strain.h"
 
 namespace ankle {
 
 Curve baseModelResponse(const StudyDescription& study) {
     AnkleSystem system(study.base);
-    return solveVariant(system, study.base).curve;
+    // Rest-strain slack lengths are solved with the rest, as `ankle solve` does (the
+    // description's value is only a start), and the sweep leaves from that rest.
+    Pose start;
+    if (hasRestStrains(study.base)) {
+        const RestStrainSolution rs = solveRestStrains(system, study.base);
+        if (!rs.solved) return {};
+        start = rs.rest;
+    }
+    return solveVariant(system, study.base, start).curve;
+}
+
+std::vector<double> baseSlackLengths_mm(const StudyDescription& study) {
+    AnkleSystem system(study.base);
+    if (hasRestStrains(study.base) && !solveRestStrains(system, study.base).solved) return {};
+    std::vector<double> out;
+    for (int i = 0; i < system.forces().ligamentCount(); ++i) out.push_back(system.forces().ligament(i).slack_mm);
+    return out;
 }
 
 std::vector<double> loadMoments_Nm(const StudyDescription& study) {

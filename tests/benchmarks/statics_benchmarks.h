@@ -30,7 +30,7 @@ inline void wholeCurve(benchmark::State& state, const ModelDescription& model,
     int solves = 0;
     bool complete = true;
     for (auto _ : state) {
-        const SweepResult sweep = solveSweep(system, model.load, model.solver, eigenvalues);
+        const SweepResult sweep = solveSweep(system, model.load, model.solver, Pose{}, eigenvalues);
         solves = sweep.solves();
         complete = complete && sweep.complete();
         benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
