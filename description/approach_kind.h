@@ -60,6 +60,10 @@ public:
     virtual std::string check(const ApproachDescription&) const { return {}; }
     // The variants the declaration stands for, in order: its own name, or one per draw.
     virtual std::vector<std::string> variantNames(const ApproachDescription& a) const { return {a.name}; }
+    // Whether the study solves for the variants' slack lengths (rest strains, calibration)
+    // rather than the kind computing them: then they cannot be recomputed from a record,
+    // so even compact records keep them.
+    virtual bool solvesSlack() const { return false; }
     // Appends one request per variant.
     virtual void requests(const ApproachDescription& a, const ApproachInput& in,
                           std::vector<SlackRequest>& out) const = 0;

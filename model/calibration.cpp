@@ -614,10 +614,10 @@ CalibrationResult calibrate(const ModelDescription& model, const std::vector<Cur
     Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = calibrationApp();
     app->Options()->SetNumericValue("tol", settings.tolerance);
     // A minimum may sit on a kink of the response (a ligament just slack at some step),
-    // where the gradient does not vanish and the line search stalls: five iterations in
+    // where the gradient does not vanish and the line search stalls: settings.stall_iterations iterations in
     // which the objective changes by less than 1e-9 (relative) end the start, as Ipopt's
     // "acceptable level".
-    app->Options()->SetIntegerValue("acceptable_iter", 5);
+    app->Options()->SetIntegerValue("acceptable_iter", settings.stall_iterations);  // 0: never
     app->Options()->SetNumericValue("acceptable_tol", 1e19);
     app->Options()->SetNumericValue("acceptable_obj_change_tol", 1e-9);
 

@@ -71,6 +71,10 @@ struct CalibrationSettings {
     double good_fit_rms_deg = 1e-6;
     int max_iterations = 60;   // Ipopt's, for the first start (half for each further one)
     double tolerance = 1e-10;  // Ipopt's tol
+    // Iterations whose objective changes by less than 1e-9 (relative) that end a start as
+    // converged: a minimum on a kink of the response. 0: a start ends only at Ipopt's tol
+    // (for a curve the model can fit exactly, where a stall is a local minimum to escape).
+    int stall_iterations = 5;
 };
 
 struct CalibratedParameter {

@@ -135,7 +135,11 @@ bool CandidateEvaluator::setRequestedSlack(AnkleSystem& system, const CandidateR
             for (size_t k = 0; k < rec.reference.dtheta_deg.size(); ++k)
                 curve.push_back({rec.model.load.momentAt(static_cast<int>(k)), rec.reference.dtheta_deg[k]});
             try {
-                const CalibrationResult fit = calibrateSlackLengths(start, curve);
+                // The candidate's own slack lengths fit its curve exactly, so a start that
+                // stalls short of that has not found the fit: no stall criterion.
+                CalibrationSettings settings;
+                settings.stall_iterations = 0;
+                const CalibrationResult fit = calibrateSlackLengths(start, curve, settings);
                 if (fit.evaluated) {
                     for (int i = 0; i < n_lig; ++i) forces.setSlackLength(i, fit.slack_mm.at(i));
                     return true;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "app/common/json_writer.h"
+#include "description/approach_kinds.h"
 #include "description/joint_types.h"
 #include "description/ligament_laws.h"
 #include "model/neutral_zone.h"
@@ -230,15 +231,22 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
     // The approaches are solved in order until one fails, so the first error_deg.size()
     // are the solved ones.
     const std::vector<std::string> names = approachNames(study);
+    std::vector<bool> solved_slack;  // per variant: its kind solves for its slack lengths
+    for (const ApproachDescription& a : study.approaches) {
+        const ApproachKind& kind = approachKind(a);
+        solved_slack.resize(solved_slack.size() + kind.variantNames(a).size(), kind.solvesSlack());
+    }
     w.key("approaches").beginArray();
     for (size_t k = 0; k < r.approaches.size(); ++k) {
         const bool ok = full ? !r.approaches[k].dtheta_deg.empty() : k < r.error_deg.size();
         const size_t solved = std::min(k, r.error_deg.size());  // solved approaches before this one
         w.beginObject().field("name", names.at(k));
-        if (full) {
-            w.field("solved", ok);
+        if (full) w.field("solved", ok);
+        if (full || (solved_slack.at(k) && k < r.approach_slack_mm.size() && !r.approach_slack_mm[k].empty())) {
             w.key("slack_mm");
             writeNumbers(w, k < r.approach_slack_mm.size() ? r.approach_slack_mm[k] : std::vector<double>{});
+        }
+        if (full) {
             w.key("dtheta_deg");
             writeNumbers(w, r.approaches[k].dtheta_deg);
             w.key("rest");
@@ -335,7 +343,11 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         if (a.at("name").asString() != names[k])
             throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
         // Absent from a compact record: the curve, slack lengths, rest location and stats.
-        if (const JsonValue* slack = a.find("slack_mm")) r.approach_slack_mm.push_back(slack->asNumbers());
+        // A compact record keeps only solved slack lengths: the others stay empty, in place.
+        if (const JsonValue* slack = a.find("slack_mm")) {
+            r.approach_slack_mm.resize(k);
+            r.approach_slack_mm.push_back(slack->asNumbers());
+        }
         const JsonValue* curve = a.find("dtheta_deg");
         r.approaches.push_back(Curve{curve ? curve->asNumbers() : std::vector<double>{}});
         if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());

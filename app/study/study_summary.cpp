@@ -110,6 +110,7 @@ void SummaryAccumulator::add(const CandidateRecord& c) {
     slim.accepted = true;
     slim.model = c.model;
     slim.slack_mm = c.slack_mm;
+    slim.approach_slack_mm = c.approach_slack_mm;  // the slack-recovery figure's (solved approaches')
     slim.rest_theta_deg = c.rest_theta_deg;
     slim.rest_x_mm = c.rest_x_mm;
     slim.rest_y_mm = c.rest_y_mm;

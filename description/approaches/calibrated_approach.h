@@ -15,6 +15,7 @@ class CalibratedApproach final : public ApproachKind {
 public:
     const KindSpec& spec() const override;
     std::vector<std::string> generators() const override { return {"slack"}; }
+    bool solvesSlack() const override { return true; }
     void requests(const ApproachDescription& a, const ApproachInput& in, std::vector<SlackRequest>& out) const override;
 };
 

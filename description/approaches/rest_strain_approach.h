@@ -13,6 +13,7 @@ class RestStrainApproach final : public ApproachKind {
 public:
     const KindSpec& spec() const override;
     const ParameterSpec* ligamentValue() const override;
+    bool solvesSlack() const override { return true; }
     void requests(const ApproachDescription& a, const ApproachInput& in, std::vector<SlackRequest>& out) const override;
 };
 
