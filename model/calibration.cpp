@@ -14,6 +14,7 @@
 
 #include "description/ligament_laws.h"
 #include "model/ankle_system.h"
+#include "model/ipopt_dense_hessian.h"
 #include "model/ipopt_statics.h"
 #include "model/load_sweep.h"
 #include "model/neutral_zone.h"
@@ -313,15 +314,11 @@ public:
     bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
     bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
                 Index* jCol, Number* values) override {
-        Index k = 0;
         if (values == nullptr) {
-            for (Index i = 0; i < n; ++i)
-                for (Index j = 0; j <= i; ++j, ++k) {
-                    iRow[k] = i;
-                    jCol[k] = j;
-                }
+            denseLowerTriangle(n, iRow, jCol);
             return true;
         }
+        Index k = 0;
         if (!update(x, new_x) || !withJacobian()) return false;
         Eigen::MatrixXd H = J_.transpose() * J_;
         // Levenberg–Marquardt damping (Marquardt's scaling by the diagonal), adapted in

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "model/anchored_load.h"
+#include "model/ipopt_dense_hessian.h"
 
 namespace ankle {
 namespace {
@@ -77,15 +78,11 @@ public:
     bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
     bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
                 Index* jCol, Number* values) override {
-        Index k = 0;
         if (values == nullptr) {
-            for (Index i = 0; i < n; ++i)
-                for (Index j = 0; j <= i; ++j, ++k) {
-                    iRow[k] = i;
-                    jCol[k] = j;
-                }
+            denseLowerTriangle(n, iRow, jCol);
             return true;
         }
+        Index k = 0;
         update(x, new_x);
         for (Index i = 0; i < n; ++i)
             for (Index j = 0; j <= i; ++j, ++k) values[k] = obj_factor * hessian_(i, j);
