@@ -143,7 +143,9 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
     GeneralizedState at, trial_at;
     Pose pose = start;
     if (!findKept(pose, M, at)) loads_.at(pose, M, at, true);
-    double mu = 0;  // 0: plain Newton; > 0: damped
+    double mu = 0;        // 0: plain Newton; > 0: damped
+    bool normal = false;  // damped on the normal equations, with ν
+    double nu = 0;
     for (int it = 0;; ++it) {
         if (!at.Q.allFinite() || !at.K.allFinite()) {
             e.reason = FailureReason::NonFinite;
@@ -177,7 +179,7 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
             }
             if (!accepted) mu = 1e-3;
         }
-        if (!accepted) {
+        if (!accepted && !normal) {
             // Damped: (K + μ D) du = Q, raising μ until the residual drops.
             const GenVector D = dampingScale(at.K, loads_.motionMap());
             for (; mu < 1e12; mu *= 10) {
@@ -195,11 +197,40 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
                     break;
                 }
             }
-            if (!accepted) {
-                e.reason = FailureReason::NoConvergence;
-                e.detail = "no step reduces the residual";
-                break;
+            // Where K's symmetric part is indefinite, (K + μD)⁻¹Q need not descend on ½|Q|²
+            // for any μ (the free joint's first step off a strain-free rest). Then
+            // Levenberg–Marquardt on the normal equations, which descends for μ large
+            // enough. Only where the step above found none, so every point it solves keeps
+            // its bits.
+            if (!accepted) normal = true, nu = 1e-3;
+        }
+        if (!accepted && normal) {
+            // (KᵀK + ν D²) du = KᵀQ, raising ν until the residual drops; back to Newton
+            // once ν is small.
+            const GenVector D = dampingScale(at.K, loads_.motionMap());
+            const GenMatrix N = at.K.transpose() * at.K;
+            const GenVector g = at.K.transpose() * at.Q;
+            for (; nu < 1e12; nu *= 10) {
+                GenMatrix A = N;
+                A.diagonal() += nu * D.cwiseAbs2();
+                const GenVector du = luSolve(A, g);
+                if (!du.allFinite()) continue;
+                const Pose p = loads_.displaced(pose, du);
+                loads_.at(p, M, trial_at, true);
+                if (trial_at.Q.allFinite() && merit(trial_at.Q) < m0) {
+                    pose = p;
+                    std::swap(at, trial_at);
+                    accepted = true;
+                    nu /= 10;
+                    if (nu < 1e-6) normal = false, mu = 0;
+                    break;
+                }
             }
+        }
+        if (!accepted) {
+            e.reason = FailureReason::NoConvergence;
+            e.detail = "no step reduces the residual";
+            break;
         }
     }
     e.pose = pose;

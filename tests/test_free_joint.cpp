@@ -323,6 +323,24 @@ TEST_F(FreeJointPaths, IpoptAlone) {
     }
 }
 
+TEST_F(FreeJointPaths, NewtonTakesTheFirstStepsOffTheStrainFreeRest) {
+    // At the strain-free rest the stiffness's symmetric part is indefinite, where no damping
+    // of K du = Q descends; the normal equations' damping does, so no Assembler is needed,
+    // and the equilibrium is the one the Assembler path finds.
+    for (double M : {0.1, 0.2, -0.2}) {
+        const Equilibrium n = solver_.newton(Pose{}, M, model_.solver.max_newton_iterations);
+        ASSERT_TRUE(n.solved) << "M = " << M << ": " << n.detail;
+        const Equilibrium a = solver_.assembler(Pose{}, M);
+        ASSERT_TRUE(a.solved) << "M = " << M << ": " << a.detail;
+        const JointAngles x = jointAngles(n.pose), y = jointAngles(a.pose);
+        EXPECT_NEAR(x.flexion_deg, y.flexion_deg, 1e-6) << "M = " << M;
+        EXPECT_NEAR(x.inversion_deg, y.inversion_deg, 1e-6) << "M = " << M;
+        EXPECT_NEAR(x.internal_rotation_deg, y.internal_rotation_deg, 1e-6) << "M = " << M;
+        EXPECT_LT((n.pose.p_mm - a.pose.p_mm).norm(), 1e-6) << "M = " << M;
+        EXPECT_EQ(solver_.solve(Pose{}, M).path, SolverPath::Newton) << "M = " << M;
+    }
+}
+
 TEST_F(FreeJointPaths, StrainFreeRestGoesToIpoptWithoutIterating) {
     const Equilibrium e = solver_.solve(Pose{}, 0.0);
     ASSERT_TRUE(e.solved);

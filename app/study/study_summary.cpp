@@ -135,7 +135,7 @@ StudySummary SummaryAccumulator::finish() {
     const std::vector<std::string> approaches = approachNames(study_);
     for (std::size_t i = 0; i < runs_.size(); ++i) {
         Run& r = *runs_[i];
-        RunSummary s = r.s;
+        RunSummary s = std::move(r.s);  // the errors are the one part that grows with the run: not copied
         const std::size_t n_lig = r.prestrain_sum.size();
         for (std::size_t l = 0; l < n_lig; ++l)
             s.prestrain.push_back({study_.base.ligaments[l].name, mean(r.prestrain_sum[l], s.accepted),

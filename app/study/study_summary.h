@@ -36,7 +36,7 @@ public:
     SummaryAccumulator& operator=(const SummaryAccumulator&) = delete;
     // Each run's records in candidate order (the sums' last bits follow it); runs may interleave.
     void add(const CandidateRecord& record);
-    // The summary of the records added, with the paired statistics.
+    // The summary of the records added, with the paired statistics; once, after the last add().
     StudySummary finish();
     // What the report draws: the sample of each run's accepted models, slimmed to what the
     // figures use (the model, rest location, reference curve and errors), and every rejected

@@ -1,7 +1,7 @@
 // Speed of the free-joint (6-DOF) statics on xml/ankle_3d.xml (Google Benchmark): the
-// whole 51-step curve (target ≤ 3 ms), one equilibrium from the previous load step's
-// solution, and the first step off the strain-free rest, which no Newton step takes
-// alone in 3D (the Assembler does).
+// whole 51-step curve (target ≤ 1 ms), one equilibrium from the previous load step's
+// solution, and the first step off the strain-free rest (where the stiffness is
+// indefinite and Newton's damping falls back to the normal equations).
 #include <benchmark/benchmark.h>
 
 #include "model/ankle_system.h"
