@@ -179,52 +179,42 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
             }
             if (!accepted) mu = 1e-3;
         }
-        if (!accepted && !normal) {
-            // Damped: (K + μ D) du = Q, raising μ until the residual drops.
-            const GenVector D = dampingScale(at.K, loads_.motionMap());
-            for (; mu < 1e12; mu *= 10) {
-                GenMatrix A = at.K;
-                A.diagonal() += mu * D;
-                const GenVector du = luSolve(A, at.Q);
+        // (A + λ·diag(scale)) du = rhs, raising λ from its value until the residual drops;
+        // λ is left at the value that worked.
+        const auto damped = [&](const GenMatrix& A0, const GenVector& rhs, const GenVector& scale, double& lambda) {
+            for (; lambda < 1e12; lambda *= 10) {
+                GenMatrix A = A0;
+                A.diagonal() += lambda * scale;
+                const GenVector du = luSolve(A, rhs);
                 if (!du.allFinite()) continue;
                 const Pose p = loads_.displaced(pose, du);
                 loads_.at(p, M, trial_at, true);
                 if (trial_at.Q.allFinite() && merit(trial_at.Q) < m0) {
                     pose = p;
                     std::swap(at, trial_at);
-                    accepted = true;
-                    mu = mu < 1e-6 ? 0 : mu / 10;
-                    break;
+                    return true;
                 }
             }
+            return false;
+        };
+        if (!accepted && !normal) {
+            // Damped: (K + μ D) du = Q.
+            accepted = damped(at.K, at.Q, dampingScale(at.K, loads_.motionMap()), mu);
+            if (accepted) mu = mu < 1e-6 ? 0 : mu / 10;
             // Where K's symmetric part is indefinite, (K + μD)⁻¹Q need not descend on ½|Q|²
             // for any μ (the free joint's first step off a strain-free rest). Then
-            // Levenberg–Marquardt on the normal equations, which descends for μ large
+            // Levenberg–Marquardt on the normal equations, which descends for ν large
             // enough. Only where the step above found none, so every point it solves keeps
             // its bits.
             if (!accepted) normal = true, nu = 1e-3;
         }
         if (!accepted && normal) {
-            // (KᵀK + ν D²) du = KᵀQ, raising ν until the residual drops; back to Newton
-            // once ν is small.
+            // (KᵀK + ν D²) du = KᵀQ; back to Newton once ν is small.
             const GenVector D = dampingScale(at.K, loads_.motionMap());
-            const GenMatrix N = at.K.transpose() * at.K;
-            const GenVector g = at.K.transpose() * at.Q;
-            for (; nu < 1e12; nu *= 10) {
-                GenMatrix A = N;
-                A.diagonal() += nu * D.cwiseAbs2();
-                const GenVector du = luSolve(A, g);
-                if (!du.allFinite()) continue;
-                const Pose p = loads_.displaced(pose, du);
-                loads_.at(p, M, trial_at, true);
-                if (trial_at.Q.allFinite() && merit(trial_at.Q) < m0) {
-                    pose = p;
-                    std::swap(at, trial_at);
-                    accepted = true;
-                    nu /= 10;
-                    if (nu < 1e-6) normal = false, mu = 0;
-                    break;
-                }
+            accepted = damped(at.K.transpose() * at.K, at.K.transpose() * at.Q, D.cwiseAbs2(), nu);
+            if (accepted) {
+                nu /= 10;
+                if (nu < 1e-6) normal = false, mu = 0;
             }
         }
         if (!accepted) {

@@ -2,7 +2,8 @@
 // generalized forces vanish to the tolerance.
 //
 // Paths, tried in turn: Newton steps on the residual with the analytic stiffness (fast,
-// from a good start); Simbody's Assembler minimising the potential energy, finished by
+// from a good start; Levenberg–Marquardt damped where a step fails, on the normal
+// equations where the stiffness is indefinite); Simbody's Assembler minimising the potential energy, finished by
 // Newton steps; Ipopt minimising the same energy, finished by Newton steps. Ipopt also
 // takes every point whose stiffness is near-singular (the strain-free rest, where each
 // cable sits exactly at slack and each contact just touches). The energy is that of the
