@@ -1,10 +1,13 @@
 #include "model/rest_strain.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "model/generalized_loads.h"
 
@@ -56,6 +59,28 @@ private:
 
 constexpr double kMaxRotation_rad = 0.05;  // ≈ 2.9° per Newton step
 constexpr double kMaxTranslation_mm = 0.5;
+// Levenberg–Marquardt steps allowed per Newton step allowed: each makes less progress.
+constexpr int kLevenbergStepsPerNewtonStep = 10;
+
+// A rest is sought within this rotation and translation of the reference pose: beyond
+// them the segment has turned or slid past any joint's range of motion (roots exist there,
+// flipped or dislocated, with tensions of meganewtons).
+constexpr double kMaxRestRotation_rad = M_PI / 2;
+constexpr double kMaxRestTranslation_mm = 10;
+
+bool withinRestRange(const Pose& q) {
+    return q.R.trace() >= 1 + 2 * std::cos(kMaxRestRotation_rad) &&  // trace R = 1 + 2 cos(angle)
+           q.p_mm.norm() <= kMaxRestTranslation_mm;
+}
+
+// The factor (≤ 1) that bounds a step: the root the iteration follows from the reference
+// pose, not a far one (a flipped segment, say) that a full step from a near-singular J
+// can reach.
+double stepScale(const MotionMap& H, const GenVector& du) {
+    const Vector6 d6 = H * du;
+    return std::min({1.0, kMaxRotation_rad / std::max(d6.head<3>().norm(), 1e-300),
+                     kMaxTranslation_mm / std::max(d6.tail<3>().norm(), 1e-300)});
+}
 
 // Why the ligaments (and any external load) at pose q, residual g, are not held: can
 // contact forces along the contacts' lines balance them (least squares, minimum norm), and
@@ -115,61 +140,178 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const ModelDescription&
     return solveRestStrains(system, which, strain, model.solver);
 }
 
-RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>& which,
-                                    const std::vector<double>& strain, const SolverSettings& solver) {
-    RestStrainResidual G(system, which, strain);
-    const GeneralizedLoads& loads = G.loads();
-    RestStrainSolution out;
+namespace {
+
+// One iteration's end: where it stopped, and whether it stopped because its steps ran out
+// (else: it converged, or no step reduced |G|, or the numbers went non-finite).
+struct Iterate {
     Pose q;
-    GenVector g, gp;
-    GenMatrix J, Jp;
-    G.at(q, g, &J);
-    double last_ratio = 1;  // |g| after the last accepted step over |g| before it
-    for (;; ++out.iterations) {
-        if (!g.allFinite()) break;
-        if (GeneralizedLoads::residualNorm(g) < solver.tolerance) {
-            out.solved = true;
+    GenVector g;
+    GenMatrix J;
+    bool solved = false;
+    bool out_of_steps = false;
+    int steps = 0;
+};
+
+// Newton on G from `start`, bounded steps with a backtracking line search on |G|².
+Iterate newtonFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance) {
+    const GeneralizedLoads& loads = G.loads();
+    Iterate it;
+    it.q = start;
+    G.at(it.q, it.g, &it.J);
+    GenVector gp;
+    GenMatrix Jp;
+    for (;; ++it.steps) {
+        if (!it.g.allFinite()) break;
+        if (GeneralizedLoads::residualNorm(it.g) < tolerance) {
+            it.solved = true;
             break;
         }
-        if (out.iterations >= solver.max_newton_iterations) break;
-        GenVector du = -J.fullPivLu().solve(g);
-        // A bounded step: the root the iteration follows from the reference pose, not a far
-        // one (a flipped segment, say) that a full step from a near-singular J can reach.
-        const Vector6 d6 = loads.motionMap() * du;
-        const double scale = std::min({1.0, kMaxRotation_rad / std::max(d6.head<3>().norm(), 1e-300),
-                                       kMaxTranslation_mm / std::max(d6.tail<3>().norm(), 1e-300)});
-        du *= scale;
+        if (it.steps >= max_steps) {
+            it.out_of_steps = true;
+            break;
+        }
+        GenVector du = -it.J.fullPivLu().solve(it.g);
+        du *= stepScale(loads.motionMap(), du);
         bool accepted = false;
         for (double t = 1; t > 1e-6 && du.allFinite(); t *= 0.5) {
-            const Pose p = loads.displaced(q, t * du);
+            const Pose p = loads.displaced(it.q, t * du);
+            if (!withinRestRange(p)) continue;
             G.at(p, gp, &Jp);  // with the Jacobian: the full step is nearly always taken
-            if (gp.allFinite() && gp.squaredNorm() < (1 - 1e-4 * t) * g.squaredNorm()) {
-                last_ratio = gp.norm() / g.norm();
-                q = p;
-                g = gp;
-                J = Jp;
+            if (gp.allFinite() && gp.squaredNorm() < (1 - 1e-4 * t) * it.g.squaredNorm()) {
+                it.q = p;
+                it.g = gp;
+                it.J = Jp;
                 accepted = true;
                 break;
             }
         }
-        if (!accepted) {
-            last_ratio = 1;
+        if (!accepted) break;
+    }
+    return it;
+}
+
+// Levenberg–Marquardt on G from `start`: (JᵀJ + λ·diag(JᵀJ)) du = −JᵀG, bounded steps,
+// λ raised until |G| drops. It descends where Newton's step does not (J near singular,
+// or a local minimum of |G|² between the start and the root).
+Iterate levenbergFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance) {
+    const GeneralizedLoads& loads = G.loads();
+    Iterate it;
+    it.q = start;
+    G.at(it.q, it.g, &it.J);
+    GenVector gp;
+    GenMatrix Jp;
+    double lambda = 1e-3;
+    for (;; ++it.steps) {
+        if (!it.g.allFinite()) break;
+        if (GeneralizedLoads::residualNorm(it.g) < tolerance) {
+            it.solved = true;
             break;
         }
+        if (it.steps >= max_steps) {
+            it.out_of_steps = true;
+            break;
+        }
+        const GenMatrix N = it.J.transpose() * it.J;
+        const GenVector rhs = -(it.J.transpose() * it.g);
+        bool accepted = false;
+        for (; lambda < 1e12 && !accepted; lambda *= 10) {
+            GenMatrix A = N;
+            A.diagonal() += lambda * N.diagonal().cwiseMax(1e-12 * N.diagonal().maxCoeff());
+            GenVector du = A.ldlt().solve(rhs);
+            if (!du.allFinite()) continue;
+            du *= stepScale(loads.motionMap(), du);
+            const Pose p = loads.displaced(it.q, du);
+            if (!withinRestRange(p)) continue;
+            G.at(p, gp, &Jp);
+            if (gp.allFinite() && gp.squaredNorm() < it.g.squaredNorm()) {
+                it.q = p;
+                it.g = gp;
+                it.J = Jp;
+                accepted = true;
+            }
+        }
+        if (!accepted) break;
+        lambda = std::max(lambda / 100, 1e-12);  // the loop raised it once past the one that worked
     }
+    return it;
+}
+
+// The rest rule's distance from the reference pose: the sum of squared displacements of
+// the elements' points on the moving segment [mm²] (model/neutral_zone.h).
+double distanceFromReference(const JointForces& forces, const Pose& q) {
+    double d = 0;
+    for (const CentralElement& e : forces.elements()) d += (q.toFixed(e.on_moving_mm) - e.on_moving_mm).squaredNorm();
+    return d;
+}
+
+// The search's starts: flexion every 5° within the rest range, the sagittal translations
+// every 1 mm within ±5 mm; from the lowest |G|, Levenberg–Marquardt.
+constexpr double kSearchStep_deg = 5, kSearchStep_mm = 1, kSearchReach_mm = 5;
+constexpr int kSearchStarts = 8;
+
+}  // namespace
+
+RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>& which,
+                                    const std::vector<double>& strain, const SolverSettings& solver) {
+    RestStrainResidual G(system, which, strain);
+    const GeneralizedLoads& loads = G.loads();
+    const JointForces& forces = system.forces();
+    RestStrainSolution out;
+    // Newton from the reference pose; where it does not get there, a search: Levenberg–
+    // Marquardt from where Newton stopped and from the best of a grid of starts, keeping
+    // the root nearest the reference pose. Under ±1.5 mm of geometry perturbation rests
+    // 10–60° off the reference pose are common, and Newton alone reached none of the 36
+    // that a grid search found in 50 candidates of the rest-strain study's run 3.
+    Iterate best = newtonFrom(G, Pose{}, solver.max_newton_iterations, solver.tolerance);
+    out.iterations = best.steps;
+    if (!best.solved) {
+        std::vector<Pose> starts = {best.q};
+        std::vector<std::pair<double, Pose>> grid;
+        GenVector g;
+        const double reach_deg = kMaxRestRotation_rad * 180 / M_PI;
+        for (double th = -reach_deg; th <= reach_deg + 1e-9; th += kSearchStep_deg)
+            for (double x = -kSearchReach_mm; x <= kSearchReach_mm + 1e-9; x += kSearchStep_mm)
+                for (double y = -kSearchReach_mm; y <= kSearchReach_mm + 1e-9; y += kSearchStep_mm) {
+                    Pose p;
+                    p.R = Eigen::AngleAxisd(th * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                    p.p_mm = {x, y, 0};
+                    G.at(p, g, nullptr);
+                    if (g.allFinite()) grid.push_back({g.squaredNorm(), p});
+                }
+        const std::size_t n = std::min<std::size_t>(kSearchStarts, grid.size());
+        std::partial_sort(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n), grid.end(),
+                          [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t k = 0; k < n; ++k) starts.push_back(grid[k].second);
+        const int lm_steps = kLevenbergStepsPerNewtonStep * solver.max_newton_iterations;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Pose& start : starts) {
+            Iterate it = levenbergFrom(G, start, lm_steps, solver.tolerance);
+            out.iterations += it.steps;
+            if (it.solved) {
+                const double d = distanceFromReference(forces, it.q);
+                if (!best.solved || d < nearest) nearest = d, best = std::move(it);
+            } else if (!best.solved && it.g.allFinite() &&
+                       (!best.g.allFinite() || it.g.squaredNorm() < best.g.squaredNorm())) {
+                best = std::move(it);
+            }
+        }
+    }
+    out.solved = best.solved;
+    Pose q = best.q;
+    GenVector g;
     G.at(q, g, nullptr);  // the slack lengths of the last pose, left set
     out.rest = q;
     out.residual = GeneralizedLoads::residualNorm(g);
-    const JointForces& forces = system.forces();
     for (int i = 0; i < forces.ligamentCount(); ++i) out.slack_mm.push_back(forces.ligament(i).slack_mm);
     if (out.solved) return out;
     char residual[32];
     std::snprintf(residual, sizeof residual, "%.3g", out.residual);
-    const std::string where = std::string(" (no rest found: residual ") + residual + " after " +
-                              std::to_string(out.iterations) + " Newton steps)";
-    // Still converging fast when the steps ran out (or numbers went non-finite): no
-    // convergence. Otherwise the iteration stalled or crawled: why, at the pose it reached.
-    const bool converging = !g.allFinite() || last_ratio < 0.5;
+    const std::string where = std::string(" (no rest found within 90° and 10 mm of the reference pose: residual ") +
+                              residual + " after " + std::to_string(out.iterations) + " steps)";
+    // The steps ran out (or numbers went non-finite): no convergence. Otherwise every
+    // iteration stalled: why, at the pose nearest a root.
+    const bool converging = !g.allFinite() || best.out_of_steps;
     out.failure = converging ? RestStrainFailure::NoConvergence : physicalCause(forces, loads.motionMap(), q, g);
     switch (out.failure) {
         case RestStrainFailure::ContactsWouldPull:
@@ -177,8 +319,8 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
             break;
         case RestStrainFailure::LigamentsUnbalanced:
             out.detail =
-                "the ligaments cannot be balanced at these rest strains: no contact force along the "
-                "contacts' lines holds them" +
+                "the ligaments cannot be balanced at these rest strains: where the search came nearest a rest, no "
+                "contact force along the contacts' lines holds them" +
                 where;
             break;
         default:

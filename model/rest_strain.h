@@ -7,7 +7,13 @@
 // Newton on G, from the reference pose, with G's analytic Jacobian: the statics' stiffness
 // plus, for each such ligament, the change of its force with its slack length carried
 // along dl_slack/dq = (dl/dq)/(1 + ε) (the laws are functions of the strain, so that term
-// cancels the ligament's material stiffness and leaves its geometric one).
+// cancels the ligament's material stiffness and leaves its geometric one). With only
+// geometric stiffness left the rest moves far with the geometry: where Newton does not
+// reach it, a search does (Levenberg–Marquardt from where Newton stopped and from the 8
+// lowest |G| of a grid of flexions every 5° and sagittal translations every 1 mm), and
+// the root nearest the reference pose (the rest rule's distance, model/neutral_zone.h) is
+// the rest. Every iterate stays within 90° and 10 mm of the reference pose: beyond, the
+// segment is flipped or dislocated.
 #pragma once
 
 #include <string>
@@ -17,12 +23,12 @@
 
 namespace ankle {
 
-// Why no rest holds the strains. When the iteration stalls or crawls (its last step cut
-// |G| by less than half), the pose it reached says: no force along the contacts' lines can
-// balance the ligaments there (LigamentsUnbalanced: a moment about the sphere centres,
-// say), or it can, but only with a contact pulling (ContactsWouldPull). NoConvergence: the
-// steps ran out while |G| still fell fast, the numbers went non-finite, or pushing
-// contacts could hold the ligaments at that pose and the solve did not get there.
+// Why no rest holds the strains. When every iteration stalled (no step reduced |G|), the
+// pose nearest a root says: no force along the contacts' lines can balance the ligaments
+// there (LigamentsUnbalanced: a moment about the sphere centres, say), or it can, but only
+// with a contact pulling (ContactsWouldPull). NoConvergence: the nearest one's steps ran
+// out, the numbers went non-finite, or pushing contacts could hold the ligaments at that
+// pose and the solve did not get there.
 enum class RestStrainFailure { None, ContactsWouldPull, LigamentsUnbalanced, NoConvergence };
 
 // "contacts_would_pull", "ligaments_unbalanced", "no_convergence" (the study's reject
@@ -47,7 +53,8 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const ModelDescription&
 
 // The same for targets given apart from a description: ligament `ligaments[k]` (an index
 // into the system's ligaments) at strain `strains[k]`; the others keep the slack lengths
-// `system` holds. Newton steps up to solver.max_newton_iterations, to solver.tolerance.
+// `system` holds. Newton steps up to solver.max_newton_iterations, the search's
+// Levenberg–Marquardt up to 10 × that from each start, to solver.tolerance.
 RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>& ligaments,
                                     const std::vector<double>& strains, const SolverSettings& solver);
 

@@ -90,20 +90,34 @@ TEST(RestStrain, ReaderTakesRestStrainAndTheWriterKeepsIt) {
 
 // --- Where no rest holds the strains, the failure says which cause ----------------------
 
-TEST(RestStrainFailure, OutOfNewtonStepsIsNoConvergence) {
-    // One step fewer than 2 % on every ligament needs: stopped while still converging.
+TEST(RestStrain, WhereNewtonRunsOutTheSearchFindsTheSameRest) {
+    // One Newton step fewer than 2 % on every ligament needs: the search's Levenberg–
+    // Marquardt finishes, at the same rest.
     ModelDescription model = withRestStrains(std::vector<double>(6, 0.02));
     AnkleSystem solved(model);
-    const int needed = solveRestStrains(solved, model).iterations;
-    ASSERT_GE(needed, 2);
-    model.solver.max_newton_iterations = needed - 1;
+    const RestStrainSolution direct = solveRestStrains(solved, model);
+    ASSERT_TRUE(direct.solved);
+    ASSERT_GE(direct.iterations, 2);
+    model.solver.max_newton_iterations = direct.iterations - 1;
+    AnkleSystem system(model);
+    const RestStrainSolution rs = solveRestStrains(system, model);
+    ASSERT_TRUE(rs.solved) << rs.detail;
+    EXPECT_GT(rs.iterations, direct.iterations - 1);
+    EXPECT_NEAR(jointAngles(rs.rest).flexion_deg, jointAngles(direct.rest).flexion_deg, 1e-8);
+    EXPECT_LT((rs.rest.p_mm - direct.rest.p_mm).norm(), 1e-8);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(rs.slack_mm[i], direct.slack_mm[i], 1e-8) << i;
+}
+
+TEST(RestStrainFailure, NoStepsAllowedIsNoConvergence) {
+    ModelDescription model = withRestStrains(std::vector<double>(6, 0.02));
+    model.solver.max_newton_iterations = 0;
     AnkleSystem system(model);
     const RestStrainSolution rs = solveRestStrains(system, model);
     EXPECT_FALSE(rs.solved);
     EXPECT_EQ(rs.failure, RestStrainFailure::NoConvergence);
     EXPECT_STREQ(restStrainFailureName(rs.failure), "no_convergence");
     EXPECT_NE(rs.detail.find("did not converge"), std::string::npos) << rs.detail;
-    EXPECT_NE(rs.detail.find("after " + std::to_string(needed - 1) + " Newton steps"), std::string::npos) << rs.detail;
+    EXPECT_NE(rs.detail.find("after 0 steps"), std::string::npos) << rs.detail;
 }
 
 TEST(RestStrainFailure, ALigamentPullingTheSegmentOffItsContactsNeedsContactsThatPull) {

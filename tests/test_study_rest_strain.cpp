@@ -68,11 +68,26 @@ TEST(RestStrainApproachInTheStudy, StrainsAtEachApproachRestAreItsTargets) {
     EXPECT_EQ(checked, 8);
 }
 
-TEST(RestStrainApproachInTheStudy, ARestThatNoContactForceHoldsRejectsTheCandidateSayingWhy) {
-    // Run 3 (±1.5 mm), candidate 0: the 2 % held at the rest cannot be balanced.
+TEST(RestStrainApproachInTheStudy, ARestFarOffTheReferencePoseIsFound) {
+    // Run 3 (±1.5 mm), candidate 0: the 2 % held at the rest holds 50° off the reference
+    // pose, where Newton from the reference pose stalls; the search finds it.
     const StudyDescription s = study("study_rest_strain.xml");
     CandidateEvaluator evaluator(s);
     const CandidateRecord r = evaluator.evaluate(1, 0);
+    ASSERT_TRUE(r.accepted) << r.reject_reason << ": " << r.reject_detail;
+    const std::vector<double>& rest = r.approach_rest.at(2);
+    EXPECT_GT(std::abs(rest[0]), 10.0);
+    EXPECT_LT(std::abs(rest[0]), 90.0);
+    const std::vector<double> strain =
+        strainsAt(r.model, r.approach_slack_mm.at(2), planarPose(rest[0], rest[1], rest[2]));
+    for (double e : strain) EXPECT_NEAR(e, 0.02, 1e-9);
+}
+
+TEST(RestStrainApproachInTheStudy, ARestThatNoContactForceHoldsRejectsTheCandidateSayingWhy) {
+    // Run 3 (±1.5 mm), candidate 270: no rest within reach holds the 2 % at the rest.
+    const StudyDescription s = study("study_rest_strain.xml");
+    CandidateEvaluator evaluator(s);
+    const CandidateRecord r = evaluator.evaluate(1, 270);
     EXPECT_FALSE(r.accepted);
     EXPECT_EQ(r.failed_variant, "2% at the rest");
     EXPECT_EQ(r.reject_reason, "ligaments_unbalanced");
