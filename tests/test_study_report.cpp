@@ -252,6 +252,28 @@ TEST(StudyReport, FiguresAreRealImages) {
     }
 }
 
+TEST(StudyReport, FiguresAnEarlierReportDrewAndThisOneDoesNotGo) {
+    TempDir tmp;
+    const Synthetic s = synthetic();
+    writeStudyReport(s.study, s.records, s.summary, tmp.path.string());
+    const std::string md = readFile(tmp.path / "report.md");
+    ASSERT_FALSE(has(md, "Figures were skipped")) << "gnuplot (gnuplot-nox) must be installed for this test";
+    const std::vector<std::string> figures = linkedFigures(md);
+    ASSERT_FALSE(figures.empty());
+    const std::string ext = fs::path(figures[0]).extension().string();
+    std::string index = readFile(tmp.path / "figures" / "index.txt");
+    for (const std::string& f : figures) EXPECT_TRUE(has(index, fs::path(f).filename().string() + "\n")) << f;
+    // As if an earlier report had drawn a sensitivity figure since deleted from the study.
+    std::ofstream(tmp.path / "figures" / ("sensitivity_run_9" + ext)) << "an old figure";
+    std::ofstream(tmp.path / "figures" / "index.txt", std::ios::app) << "sensitivity_run_9" << ext << "\n";
+    std::ofstream(tmp.path / "figures" / "mine.png") << "not a report's";
+    writeStudyReport(s.study, s.records, s.summary, tmp.path.string());
+    EXPECT_FALSE(fs::exists(tmp.path / "figures" / ("sensitivity_run_9" + ext)));
+    EXPECT_TRUE(fs::exists(tmp.path / "figures" / "mine.png"));
+    for (const std::string& f : figures) EXPECT_TRUE(fs::exists(tmp.path / f)) << f;
+    EXPECT_FALSE(has(readFile(tmp.path / "figures" / "index.txt"), "sensitivity_run_9"));
+}
+
 TEST(StudyReport, WithoutGnuplotTheReportSaysSoAndStaleFiguresGo) {
     TempDir tmp;
     const Synthetic s = synthetic();

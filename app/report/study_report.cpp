@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -78,6 +80,27 @@ std::string markdown(const StudyDescription& study, const StudySummary& summary,
     return md.str();
 }
 
+// figures/index.txt lists the figure files this report draws, so that the next report in
+// the directory removes those it no longer draws (a sensitivity analysis since deleted, a
+// run since dropped) and no figure that report.md does not show is left looking current.
+// Files that no report listed are not touched.
+void removeFiguresOfEarlierReports(const std::string& fig_dir, const std::vector<FigurePlan>& plans,
+                                   const GnuplotTerminal& term) {
+    const std::string index = fig_dir + "/index.txt";
+    std::set<std::string> now;
+    std::string listed;
+    if (term.available)
+        for (const FigurePlan& plan : plans) {
+            now.insert(plan.stem + term.extension);
+            listed += plan.stem + term.extension + "\n";
+        }
+    std::ifstream earlier(index);
+    for (std::string name; std::getline(earlier, name);)
+        if (!name.empty() && name.find('/') == std::string::npos && !now.count(name))
+            ::unlink((fig_dir + "/" + name).c_str());
+    writeFileAtomically(index, listed);
+}
+
 }  // namespace
 
 void writeStudyReport(const StudyDescription& study, const std::vector<CandidateRecord>& records,
@@ -126,6 +149,7 @@ void writeStudyReport(const StudyDescription& study, const std::vector<Candidate
             for (const char* ext : {".png", ".svg"}) ::unlink((fig_dir + "/" + plan.stem + ext).c_str());
     }
 
+    removeFiguresOfEarlierReports(fig_dir, plans, term);
     writeFileAtomically(dir + "/report.md", markdown(study, summary, rows, sorted, sensitivity, figures, term));
 }
 
