@@ -62,3 +62,21 @@ TEST(Wilcoxon, NoNonZeroDifference) {
     EXPECT_EQ(r.n, 0);
     EXPECT_TRUE(std::isnan(r.p));
 }
+
+TEST(Wilcoxon, RunsOfAHundredThousand) {
+    // W+ doubled reaches n(n + 1) ≈ 1e10, past a 32-bit int: a run of 100,000 accepted
+    // candidates. Every other difference negative, the magnitudes 1 … n: W+ is the sum of
+    // the even ranks, n/2 (n/2 + 1), and z is small.
+    const int n = 100000;
+    std::vector<double> d(n);
+    for (int i = 0; i < n; ++i) d[i] = (i % 2 ? 1.0 : -1.0) * (i + 1);
+    const auto r = wilcoxonSignedRank(d);
+    EXPECT_EQ(r.n, n);
+    EXPECT_EQ(r.w_plus, 0.5 * n * (0.5 * n + 1));
+    const double mean = n * (n + 1.0) / 4, sd = std::sqrt(n * (n + 1.0) * (2.0 * n + 1) / 24);
+    EXPECT_NEAR(r.p, std::erfc(std::fabs(r.w_plus - mean) / sd / std::sqrt(2.0)), 1e-12);
+    EXPECT_GT(r.p, 0.5);
+    // All positive: W+ = n(n + 1)/2.
+    for (double& x : d) x = std::fabs(x);
+    EXPECT_EQ(wilcoxonSignedRank(d).w_plus, 0.5 * n * (n + 1.0));
+}

@@ -9,33 +9,40 @@ namespace ankle::stats {
 
 WilcoxonResult wilcoxonSignedRank(const std::vector<double>& differences) {
     WilcoxonResult out;
-    std::vector<double> d;
+    // The magnitudes of the positive and of the negative differences, each sorted (plain
+    // sorts of doubles: the test's cost on a large run), then walked together in order of
+    // magnitude, a group of tied |d| at a time.
+    std::vector<double> pos, neg;
     for (double x : differences)
-        if (x != 0 && !std::isnan(x)) d.push_back(x);
-    const int n = static_cast<int>(d.size());
+        if (x > 0) pos.push_back(x);
+        else if (x < 0) neg.push_back(-x);
+    const int n = static_cast<int>(pos.size() + neg.size());
     out.n = n;
     if (n == 0) {
         out.p = std::numeric_limits<double>::quiet_NaN();
         return out;
     }
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return std::fabs(d[a]) < std::fabs(d[b]); });
-    // Doubled mid-ranks are integers: the exact distribution is counted over them.
-    std::vector<int> rank2(n);
-    double tie_term = 0;  // Σ (t³ − t) over the groups of tied |d|
-    for (int i = 0; i < n;) {
-        int j = i;
-        while (j + 1 < n && std::fabs(d[order[j + 1]]) == std::fabs(d[order[i]])) ++j;
-        const int t = j - i + 1;
-        for (int q = i; q <= j; ++q) rank2[order[q]] = i + j + 2;  // 2 × the mean of ranks i+1 … j+1
+    std::sort(pos.begin(), pos.end());
+    std::sort(neg.begin(), neg.end());
+    // Doubled mid-ranks are integers: the exact distribution is counted over them. W+
+    // doubled reaches n(n + 1), past a 32-bit int from n ≈ 46,000 on.
+    std::vector<int> rank2;  // per difference, for the exact distribution only
+    double tie_term = 0;     // Σ (t³ − t) over the groups of tied |d|
+    long long w2 = 0;
+    std::size_t i = 0, j = 0;
+    for (int below = 0; below < n;) {
+        const double v = std::min(i < pos.size() ? pos[i] : HUGE_VAL, j < neg.size() ? neg[j] : HUGE_VAL);
+        int tp = 0, tn = 0;
+        for (; i < pos.size() && pos[i] == v; ++i) ++tp;
+        for (; j < neg.size() && neg[j] == v; ++j) ++tn;
+        const int t = tp + tn;
+        const int r2 = 2 * below + t + 1;  // 2 × the mean of ranks below+1 … below+t
+        w2 += static_cast<long long>(tp) * r2;
         tie_term += static_cast<double>(t) * t * t - t;
-        i = j + 1;
+        if (n <= kExactMaxN) rank2.insert(rank2.end(), static_cast<std::size_t>(t), r2);
+        below += t;
     }
-    int w2 = 0;
-    for (int i = 0; i < n; ++i)
-        if (d[i] > 0) w2 += rank2[i];
-    out.w_plus = w2 / 2.0;
+    out.w_plus = static_cast<double>(w2) / 2.0;
     const double nn = n;
     if (n <= kExactMaxN) {
         out.exact = true;

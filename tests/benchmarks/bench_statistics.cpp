@@ -28,7 +28,7 @@ void BM_PairedStatistics(benchmark::State& state) {
     const auto errors = syntheticErrors(names.size(), static_cast<std::size_t>(state.range(0)));
     for (auto _ : state) benchmark::DoNotOptimize(ankle::pairedStatistics(names, errors, 7));
 }
-BENCHMARK(BM_PairedStatistics)->Arg(500)->Arg(2000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PairedStatistics)->Arg(500)->Arg(2000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_BootstrapMeans(benchmark::State& state) {
     const auto errors = syntheticErrors(5, static_cast<std::size_t>(state.range(0)));
