@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "model/pose_angles.h"
+#include "model/small_linear_algebra.h"
 
 namespace ankle {
 
@@ -25,10 +26,21 @@ std::vector<std::string> zoneCoordinateNames(bool free_joint) {
     return {"theta_deg", "x_mm", "y_mm", "inversion_deg", "internal_rotation_deg", "z_mm"};
 }
 
+double zoneCoordinate(const Pose& pose, int k) {
+    switch (k) {
+        case 0: return flexionDeg(pose.R);
+        case 1: return pose.p_mm.x();
+        case 2: return pose.p_mm.y();
+        case 3: return inversionDeg(pose.R);
+        case 4: return internalRotationDeg(pose.R);
+        default: return pose.p_mm.z();
+    }
+}
+
 std::vector<double> zoneCoordinates(const Pose& pose, bool free_joint) {
-    const JointAngles a = jointAngles(pose);
-    if (!free_joint) return {a.flexion_deg, pose.p_mm.x(), pose.p_mm.y()};
-    return {a.flexion_deg, pose.p_mm.x(), pose.p_mm.y(), a.inversion_deg, a.internal_rotation_deg, pose.p_mm.z()};
+    std::vector<double> out;
+    for (int k = 0; k < (free_joint ? 6 : 3); ++k) out.push_back(zoneCoordinate(pose, k));
+    return out;
 }
 
 bool loadFree(const JointForces& forces, double M) { return forces.externalWrench(M).isZero(0.0); }
@@ -105,20 +117,81 @@ Distance distanceDerivatives(const Pose& pose, const Eigen::Vector3d& on_fixed, 
     return out;
 }
 
+// The planar joint's fast path. Its mobilities are the displacement's components 2, 3
+// and 4 (θz, x, y), and with every point in the plane and the pose a rotation about z,
+// every z component below is an exact zero. The general path's sums then have at most
+// two non-zero terms, so their order cannot round otherwise, and the mobilities' map Hᵀ
+// picks an entry exactly wherever that entry is not zero. So the fast path does the
+// general path's operations on the same values for the picked entries only, keeping the
+// zero terms so that a zero's sign is the same too, and hands a sum that came out zero
+// (where Hᵀ's zero terms could give it the other sign) back to the general path.
+// tests/test_neutral_zone.cpp checks whole zones bit for bit against the general path.
+bool planarPose(const Pose& pose) {
+    const Eigen::Matrix3d& R = pose.R;
+    return R(0, 2) == 0 && R(1, 2) == 0 && R(2, 0) == 0 && R(2, 1) == 0 && pose.p_mm.z() == 0;
+}
+
+// r = R m as Eigen sums it.
+Eigen::Vector3d rotated(const Eigen::Matrix3d& R, const Eigen::Vector3d& m) {
+    return {R(0, 0) * m[0] + R(0, 1) * m[1] + R(0, 2) * m[2], R(1, 0) * m[0] + R(1, 1) * m[1] + R(1, 2) * m[2],
+            R(2, 0) * m[0] + R(2, 1) * m[1] + R(2, 2) * m[2]};
+}
+
+// Rows m = 0..2, columns θz, x, y of G = [−[r]×, I].
+struct PlanarG {
+    double g[3][3];
+    explicit PlanarG(const Eigen::Vector3d& r) : g{{-r[1], 1, 0}, {r[0], 0, 1}, {-0.0, 0, 0}} {}
+};
+
+// distanceDerivatives() in θz, x, y: the gradient's and the Hessian's picked entries.
+struct PlanarDistance {
+    double l_mm = 0;
+    double gradient[3];
+    double hessian[3][3];
+};
+
+PlanarDistance planarDistanceDerivatives(const Pose& pose, const Eigen::Vector3d& on_fixed,
+                                         const Eigen::Vector3d& on_moving) {
+    PlanarDistance out;
+    const Eigen::Vector3d r = rotated(pose.R, on_moving);
+    const Eigen::Vector3d& p = pose.p_mm;
+    const double d[3] = {r[0] + p[0] - on_fixed[0], r[1] + p[1] - on_fixed[1], r[2] + p[2] - on_fixed[2]};
+    out.l_mm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double u[3] = {d[0] / out.l_mm, d[1] / out.l_mm, d[2] / out.l_mm};
+    out.gradient[0] = r[0] * u[1] - r[1] * u[0];
+    out.gradient[1] = u[0];
+    out.gradient[2] = u[1];
+    double P[3][3];  // I − u uᵀ
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) P[i][j] = (i == j ? 1.0 : 0.0) - u[i] * u[j];
+    const PlanarG G(r);
+    double T[3][3];  // Gᵀ P, rows θz, x, y
+    for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 3; ++k) T[a][k] = G.g[0][a] * P[0][k] + G.g[1][a] * P[1][k] + G.g[2][a] * P[2][k];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+            out.hessian[a][b] = (T[a][0] * G.g[0][b] + T[a][1] * G.g[1][b] + T[a][2] * G.g[2][b]) / out.l_mm;
+    const double u_dot_r = u[0] * r[0] + u[1] * r[1] + u[2] * r[2];
+    out.hessian[0][0] += 0.5 * (u[2] * r[2] + r[2] * u[2]) - u_dot_r * 1.0;
+    return out;
+}
+
 // The barrier problems over Z, in the joint's generalized displacements u (plus, for the
 // phase-I problem, the bound s on every constraint).
 class ZoneBarrier {
 public:
     enum class Goal { PhaseOne, Coordinate, Distance };
 
-    ZoneBarrier(const GeneralizedLoads& loads, const Pose& start)
+    ZoneBarrier(const GeneralizedLoads& loads, const Pose& start, BarrierPath path)
         : H_(loads.motionMap()),
           n_(loads.dofs()),
           free_(!loads.forces().planar()),
           limits_(zoneLimits(loads.forces())) {
+        planar_ = path == BarrierPath::Fast && loads.planarPath();
         for (const CentralElement& e : loads.forces().elements()) {
             moving_points_.push_back(e.on_moving_mm);
             start_points_.push_back(start.toFixed(e.on_moving_mm));
+            if (e.on_moving_mm.z() != 0 || e.on_fixed_mm.z() != 0 || start_points_.back().z() != 0) planar_ = false;
         }
     }
 
@@ -138,27 +211,21 @@ public:
     // Centres the barrier at weight t from (pose, s); false if Newton stalled.
     bool centre(Pose& pose, double& s, double t, int& steps) const {
         const int m = n_ + (goal_ == Goal::PhaseOne ? 1 : 0);
-        BigVector g(m);
+        BigVector g(m), step(m);
         BigMatrix K(m, m);
         for (int it = 0; it < 100; ++it) {
             double f = 0;
             if (!evaluate(pose, s, t, f, &g, &K)) return false;
             ++steps;
-            BigVector step;
             double lambda = 0;
-            for (int tries = 0; tries < 30; ++tries) {
-                BigMatrix A = K;
-                A.diagonal().array() += lambda;
-                const Eigen::LLT<BigMatrix> llt(A);
-                if (llt.info() == Eigen::Success) {
-                    step = -llt.solve(g);
-                    if (step.allFinite() && g.dot(step) < 0) break;
-                }
-                lambda = lambda == 0 ? 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
-                step.resize(0);
+            bool found = false;
+            for (int tries = 0; tries < 30 && !found; ++tries) {
+                if (newtonStep(K, lambda, g, step)) found = step.allFinite() && dot(g, step) < 0;
+                if (!found)
+                    lambda = lambda == 0 ? 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
             }
-            if (step.size() == 0) return false;
-            const double decrement = -g.dot(step);
+            if (!found) return false;
+            const double decrement = -dot(g, step);
             // Centred: the Newton decrement (scale-free for a barrier) is small, or below
             // what f, which grows with t, can resolve.
             if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
@@ -184,12 +251,31 @@ private:
         return c.sign * ((pose.toFixed(c.on_moving_mm) - c.on_fixed_mm).norm() - c.limit_mm);
     }
 
+    // step = −(K + λI)⁻¹ g by Cholesky; false where K + λI is not positive definite. The
+    // planar fast path's systems (3 × 3, 4 × 4 in phase I) are written out, Eigen's bits.
+    bool newtonStep(const BigMatrix& K, double lambda, const BigVector& g, BigVector& step) const {
+        if (planar_) {
+            if (!shiftedCholeskySolve4(K, lambda, g.data(), step.data())) return false;
+            step = -step;
+            return true;
+        }
+        BigMatrix A = K;
+        A.diagonal().array() += lambda;
+        const Eigen::LLT<BigMatrix> llt(A);
+        if (llt.info() != Eigen::Success) return false;
+        step = -llt.solve(g);
+        return true;
+    }
+    double dot(const BigVector& a, const BigVector& b) const {
+        return planar_ ? dynamicDot4(a.data(), b.data(), static_cast<int>(a.size())) : a.dot(b);
+    }
+
     Pose displaced(const Pose& pose, const BigVector& step) const { return pose.displaced(H_ * step.head(n_)); }
 
     double objective(const Pose& pose, double s) const {
         switch (goal_) {
             case Goal::PhaseOne: return s;
-            case Goal::Coordinate: return sign_ * zoneCoordinates(pose, free_)[coordinate_];
+            case Goal::Coordinate: return sign_ * zoneCoordinate(pose, coordinate_);
             case Goal::Distance: {
                 double sum = 0;
                 for (size_t k = 0; k < moving_points_.size(); ++k)
@@ -201,8 +287,20 @@ private:
     }
 
     // f = t·objective − Σ log(a_i), a_i = s − h_i (phase I) or −h_i; false if infeasible.
-    // The sums run in the fixed 6-D displacement and are mapped to the mobilities once.
     bool evaluate(const Pose& pose, double s, double t, double& f, BigVector* g, BigMatrix* K) const {
+        if (g && planar_ && planarPose(pose)) {
+            switch (planarBarrier(pose, s, t, f, *g, *K)) {
+                case Planar::Infeasible: return false;
+                case Planar::Done: return addGoal(pose, s, t, f, *g, *K, true);
+                case Planar::ZeroSum: break;
+            }
+        }
+        return generalBarrier(pose, s, t, f, g, K) && (!g || addGoal(pose, s, t, f, *g, *K, false));
+    }
+
+    // The barrier's sums run in the fixed 6-D displacement and are mapped to the
+    // mobilities once.
+    bool generalBarrier(const Pose& pose, double s, double t, double& f, BigVector* g, BigMatrix* K) const {
         const bool phase_one = goal_ == Goal::PhaseOne;
         f = t * objective(pose, s);
         Vector6 g6 = Vector6::Zero(), k_us = Vector6::Zero();
@@ -232,55 +330,144 @@ private:
                 k_ss += inv_a * inv_a;
             }
         }
-        if (g) {
-            g->head(n_) = H_.transpose() * g6;
-            K->topLeftCorner(n_, n_) = H_.transpose() * K6 * H_;
+        if (!g) return std::isfinite(f);
+        g->head(n_) = H_.transpose() * g6;
+        K->topLeftCorner(n_, n_) = H_.transpose() * K6 * H_;
+        if (phase_one) {
+            (*g)[n_] = g_s;
+            K->col(n_).head(n_) = H_.transpose() * k_us;
+            K->row(n_).head(n_) = K->col(n_).head(n_).transpose();
+            (*K)(n_, n_) = k_ss;
+        }
+        return true;
+    }
+
+    enum class Planar { Infeasible, Done, ZeroSum };
+
+    // generalBarrier() with derivatives, in the planar mobilities (see planarPose()).
+    Planar planarBarrier(const Pose& pose, double s, double t, double& f, BigVector& g, BigMatrix& K) const {
+        const bool phase_one = goal_ == Goal::PhaseOne;
+        f = t * objective(pose, s);
+        double g3[3] = {0, 0, 0}, k_us[3] = {0, 0, 0}, K3[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        double g_s = 0, k_ss = 0;
+        for (const Limit& c : limits_) {
+            const PlanarDistance d = planarDistanceDerivatives(pose, c.on_fixed_mm, c.on_moving_mm);
+            const double a = (phase_one ? s : 0) - c.sign * (d.l_mm - c.limit_mm);
+            if (!(a > 0)) return Planar::Infeasible;
+            f -= std::log(a);
+            const double inv_a = 1 / a;
+            const double inv_a2 = inv_a * inv_a;
+            const double weight = c.sign * inv_a;
+            double dh[3], scaled[3];
+            for (int i = 0; i < 3; ++i) {
+                dh[i] = c.sign * d.gradient[i];
+                scaled[i] = inv_a2 * dh[i];
+                g3[i] += dh[i] * inv_a;
+            }
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    K3[i][j] += scaled[i] * dh[j];
+                    K3[i][j] += weight * d.hessian[i][j];
+                }
             if (phase_one) {
-                (*g)[n_] = g_s;
-                K->col(n_).head(n_) = H_.transpose() * k_us;
-                K->row(n_).head(n_) = K->col(n_).head(n_).transpose();
-                (*K)(n_, n_) = k_ss;
+                g_s -= inv_a;
+                for (int i = 0; i < 3; ++i) k_us[i] -= scaled[i];
+                k_ss += inv_a2;
             }
         }
-        if (!g) return std::isfinite(f);
+        for (int i = 0; i < 3; ++i) {
+            if (g3[i] == 0 || (phase_one && k_us[i] == 0)) return Planar::ZeroSum;
+            for (int j = 0; j < 3; ++j)
+                if (K3[i][j] == 0) return Planar::ZeroSum;
+        }
+        for (int i = 0; i < 3; ++i) {
+            g[i] = g3[i];
+            for (int j = 0; j < 3; ++j) K(i, j) = K3[i][j];
+        }
+        if (phase_one) {
+            g[3] = g_s;
+            for (int i = 0; i < 3; ++i) K(i, 3) = K(3, i) = k_us[i];
+            K(3, 3) = k_ss;
+        }
+        return Planar::Done;
+    }
+
+    // The goal's terms, added to the barrier's gradient and Hessian; false if not finite.
+    // `planar`: the barrier's terms came from planarBarrier(), so none of them is zero.
+    bool addGoal(const Pose& pose, double s, double t, double f, BigVector& g, BigMatrix& K, bool planar) const {
         switch (goal_) {
-            case Goal::PhaseOne: (*g)[n_] += t; break;
+            case Goal::PhaseOne: g[n_] += t; break;
             case Goal::Coordinate: {
                 // The clinical angles are not linear in u: a central difference (exact for
-                // θ of a planar joint and for every translation).
+                // θ of a planar joint and for every translation). In the planar path, a
+                // planar coordinate's difference along another mobility is an exact zero
+                // (θ and p do not move: R's entries that θ reads are then non-zero, so
+                // unchanged), and adding it to a non-zero g changes nothing: skipped.
                 constexpr double kStep = 1e-6;
+                const bool only_own = planar && (coordinate_ != 0 || (pose.R(0, 1) != 0 && pose.R(1, 1) != 0));
                 for (int j = 0; j < n_; ++j) {
+                    if (only_own && j != coordinate_) continue;
                     BigVector e = BigVector::Zero(n_);
                     e[j] = kStep;
-                    (*g)[j] += t * (objective(displaced(pose, e), s) - objective(displaced(pose, -e), s)) / (2 * kStep);
+                    g[j] += t * (objective(displaced(pose, e), s) - objective(displaced(pose, -e), s)) / (2 * kStep);
                 }
                 break;
             }
-            case Goal::Distance: {
-                Vector6 dg = Vector6::Zero();
-                Matrix6 dK = Matrix6::Zero();
-                for (size_t k = 0; k < moving_points_.size(); ++k) {
-                    const Eigen::Vector3d r = pose.R * moving_points_[k];
-                    const Eigen::Vector3d d = r + pose.p_mm - start_points_[k];
-                    Matrix36 G;
-                    G << -cross(r), Eigen::Matrix3d::Identity();
-                    dg.head<3>() += 2 * r.cross(d);
-                    dg.tail<3>() += 2 * d;
-                    dK += 2 * G.transpose() * G;
-                    dK.topLeftCorner<3, 3>() +=
-                        d * r.transpose() + r * d.transpose() - 2 * d.dot(r) * Eigen::Matrix3d::Identity();
-                }
-                g->head(n_) += t * (H_.transpose() * dg);
-                K->topLeftCorner(n_, n_) += t * (H_.transpose() * dK * H_);
+            case Goal::Distance:
+                if (planar) addPlanarDistance(pose, t, g, K);
+                else addDistance(pose, t, g, K);
                 break;
-            }
         }
-        return std::isfinite(f) && g->allFinite() && K->allFinite();
+        return std::isfinite(f) && g.allFinite() && K.allFinite();
+    }
+
+    void addDistance(const Pose& pose, double t, BigVector& g, BigMatrix& K) const {
+        Vector6 dg = Vector6::Zero();
+        Matrix6 dK = Matrix6::Zero();
+        for (size_t k = 0; k < moving_points_.size(); ++k) {
+            const Eigen::Vector3d r = pose.R * moving_points_[k];
+            const Eigen::Vector3d d = r + pose.p_mm - start_points_[k];
+            Matrix36 G;
+            G << -cross(r), Eigen::Matrix3d::Identity();
+            dg.head<3>() += 2 * r.cross(d);
+            dg.tail<3>() += 2 * d;
+            dK += 2 * G.transpose() * G;
+            dK.topLeftCorner<3, 3>() +=
+                d * r.transpose() + r * d.transpose() - 2 * d.dot(r) * Eigen::Matrix3d::Identity();
+        }
+        g.head(n_) += t * (H_.transpose() * dg);
+        K.topLeftCorner(n_, n_) += t * (H_.transpose() * dK * H_);
+    }
+
+    // addDistance() in the planar mobilities: a term that comes out zero leaves the
+    // non-zero barrier's entry it is added to as it is, whatever its sign.
+    void addPlanarDistance(const Pose& pose, double t, BigVector& g, BigMatrix& K) const {
+        double dg[3] = {0, 0, 0}, dK[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        const Eigen::Vector3d& p = pose.p_mm;
+        for (size_t k = 0; k < moving_points_.size(); ++k) {
+            const Eigen::Vector3d r = rotated(pose.R, moving_points_[k]);
+            const Eigen::Vector3d& c = start_points_[k];
+            const double d[3] = {r[0] + p[0] - c[0], r[1] + p[1] - c[1], r[2] + p[2] - c[2]};
+            dg[0] += 2 * (r[0] * d[1] - r[1] * d[0]);
+            dg[1] += 2 * d[0];
+            dg[2] += 2 * d[1];
+            const PlanarG G(r);
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b)
+                    dK[a][b] += (2 * G.g[0][a]) * G.g[0][b] + (2 * G.g[1][a]) * G.g[1][b] + (2 * G.g[2][a]) * G.g[2][b];
+            const double d_dot_r = d[0] * r[0] + d[1] * r[1] + d[2] * r[2];
+            dK[0][0] += (d[2] * r[2] + r[2] * d[2]) - 2 * d_dot_r * 1.0;
+        }
+        for (int a = 0; a < 3; ++a) {
+            g[a] += t * dg[a];
+            for (int b = 0; b < 3; ++b) K(a, b) += t * dK[a][b];
+        }
     }
 
     const MotionMap& H_;
     int n_;
     bool free_;
+    bool planar_ = false;  // the planar fast path applies (planarBarrier())
     std::vector<Limit> limits_;
     std::vector<Eigen::Vector3d> moving_points_, start_points_;
     Goal goal_ = Goal::PhaseOne;
@@ -302,23 +489,23 @@ bool followPath(const ZoneBarrier& b, Pose& pose, double t0, double gap, int& st
     }
 }
 
-NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start);
+NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start, BarrierPath path);
 
 }  // namespace
 
-NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start) {
+NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start, BarrierPath path) {
     const auto t0 = std::chrono::steady_clock::now();
-    NeutralZone zone = bound(loads, found, start);
+    NeutralZone zone = bound(loads, found, start, path);
     zone.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return zone;
 }
 
 namespace {
 
-NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start) {
+NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start, BarrierPath path) {
     const bool free_joint = !loads.forces().planar();
     NeutralZone zone = pointZone(found, free_joint);
-    ZoneBarrier barrier(loads, start);
+    ZoneBarrier barrier(loads, start, path);
     const int m = barrier.constraints();
 
     // Phase I: the smallest s with every h_i ≤ s, far enough to tell an interior from none.

@@ -54,6 +54,7 @@ struct NeutralZone {
 // The coordinates the zone reports, in order, and their values at a pose.
 std::vector<std::string> zoneCoordinateNames(bool free_joint);
 std::vector<double> zoneCoordinates(const Pose& pose, bool free_joint);
+double zoneCoordinate(const Pose& pose, int k);  // the k-th of them
 
 // Whether the external load at sweep moment M is exactly zero.
 bool loadFree(const JointForces& forces, double sweep_moment_Nm);
@@ -64,7 +65,14 @@ bool unloadedPose(const JointForces& forces, const Pose& pose, double tolerance_
 // A rest that is a unique point: every range is zero-width at `rest`.
 NeutralZone pointZone(const Pose& rest, bool free_joint);
 
+// How the barrier's derivatives are computed. Fast: a planar joint's directly in its
+// three mobilities, with fixed-size arithmetic (the same bits as General); any other
+// joint as General. General: in the 6-D displacement, mapped by the motion map (the
+// reference the tests compare the fast path with).
+enum class BarrierPath { Fast, General };
+
 // The zone about `found`, an unloaded pose, and the rest rule's pose nearest `start`.
-NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start);
+NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start,
+                        BarrierPath path = BarrierPath::Fast);
 
 }  // namespace ankle

@@ -15,13 +15,18 @@ struct JointAngles {
     double internal_rotation_deg = 0;  // about the twice-rotated y
 };
 
+// Each angle alone, for a caller that needs one (the neutral zone's barrier objective).
+inline double flexionDeg(const Eigen::Matrix3d& R) { return 180.0 / M_PI * std::atan2(-R(0, 1), R(1, 1)); }
+inline double inversionDeg(const Eigen::Matrix3d& R) {
+    return 180.0 / M_PI * std::asin(std::max(-1.0, std::min(1.0, R(2, 1))));
+}
+inline double internalRotationDeg(const Eigen::Matrix3d& R) { return 180.0 / M_PI * std::atan2(-R(2, 0), R(2, 2)); }
+
 inline JointAngles jointAngles(const Pose& pose) {
-    constexpr double kDeg = 180.0 / M_PI;
-    const Eigen::Matrix3d& R = pose.R;
     JointAngles a;
-    a.flexion_deg = kDeg * std::atan2(-R(0, 1), R(1, 1));
-    a.inversion_deg = kDeg * std::asin(std::max(-1.0, std::min(1.0, R(2, 1))));
-    a.internal_rotation_deg = kDeg * std::atan2(-R(2, 0), R(2, 2));
+    a.flexion_deg = flexionDeg(pose.R);
+    a.inversion_deg = inversionDeg(pose.R);
+    a.internal_rotation_deg = internalRotationDeg(pose.R);
     return a;
 }
 

@@ -1,6 +1,6 @@
-// The 3 × 3 linear algebra of a planar joint's Newton step, written out: Eigen's
-// algorithms for a dynamic-size matrix (what GenMatrix is), operation for operation, so
-// the same bits, without the dynamic-size loops, blocks and copies around a 3 × 3.
+// The 3 × 3 (and 4 × 4) linear algebra of a planar joint's Newton steps, written out:
+// Eigen's algorithms for a dynamic-size matrix (what GenMatrix is), operation for
+// operation, so the same bits, without the dynamic-size loops, blocks and copies.
 // (Eigen's own fixed-size 3 × 3 solvers unroll in another order, and so round otherwise.)
 // tests/test_small_linear_algebra.cpp checks the bits against Eigen.
 #pragma once
@@ -68,6 +68,60 @@ inline GenVector partialPivLuSolve3(const GenMatrix& A, const GenVector& b) {
     GenVector out(3);
     out << x[0], x[1], x[2];
     return out;
+}
+
+// Eigen's dot product of two dynamic-size vectors of n ≤ 4 (its packets of two: for
+// n = 4 the pairs (0, 2) and (1, 3) are summed first).
+inline double dynamicDot4(const double* a, const double* b, int n) {
+    if (n == 4) return (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+    double sum = a[0] * b[0];
+    for (int i = 1; i < n; ++i) sum += a[i] * b[i];
+    return sum;
+}
+
+// x = Eigen::LLT<M>(A + shift·I).solve(b) for a dynamic-size n × n A, n ≤ 4, reading
+// A's lower triangle; false where the LLT fails (a pivot ≤ 0), x then unset. Eigen's
+// unblocked Cholesky (sums in turn), the column-oriented forward solve skipping a zero
+// right-hand side, and the row-oriented back solve with the dot products above.
+template <class Matrix>
+bool shiftedCholeskySolve4(const Matrix& A, double shift, const double* b, double* x) {
+    const int n = static_cast<int>(A.rows());
+    double L[4][4];  // [row][column], lower triangle
+    for (int j = 0; j < n; ++j)
+        for (int i = j; i < n; ++i) L[i][j] = i == j ? A(i, i) + shift : A(i, j);
+    for (int k = 0; k < n; ++k) {
+        double x_kk = L[k][k];
+        if (k > 0) {
+            double squared = L[k][0] * L[k][0];
+            for (int m = 1; m < k; ++m) squared += L[k][m] * L[k][m];
+            x_kk -= squared;
+        }
+        if (x_kk <= 0) return false;
+        L[k][k] = x_kk = std::sqrt(x_kk);
+        for (int i = k + 1; i < n; ++i) {
+            if (k > 0) {
+                double sum = L[i][0] * L[k][0];
+                for (int m = 1; m < k; ++m) sum += L[i][m] * L[k][m];
+                L[i][k] -= sum;
+            }
+            L[i][k] /= x_kk;
+        }
+    }
+    for (int i = 0; i < n; ++i) x[i] = b[i];
+    for (int i = 0; i < n; ++i)
+        if (x[i] != 0) {
+            x[i] /= L[i][i];
+            for (int s = i + 1; s < n; ++s) x[s] -= x[i] * L[s][i];
+        }
+    for (int i = n - 1; i >= 0; --i) {
+        if (i < n - 1) {
+            double column[4];
+            for (int s = i + 1; s < n; ++s) column[s - i - 1] = L[s][i];
+            x[i] -= dynamicDot4(column, x + i + 1, n - 1 - i);
+        }
+        if (x[i] != 0) x[i] /= L[i][i];
+    }
+    return true;
 }
 
 }  // namespace ankle
