@@ -1,6 +1,9 @@
 // The neutral zone and the rest rule (model/neutral_zone.h, model/rest_location.h).
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <random>
+
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
 #include "model/pose_angles.h"
@@ -154,6 +157,56 @@ TEST(NeutralZone, FreeJointZoneContainsThePlanarSlice) {
         EXPECT_TRUE(unloadedPose(ss.forces(), r.lo_pose, 1e-12)) << r.name;
         EXPECT_TRUE(unloadedPose(ss.forces(), r.hi_pose, 1e-12)) << r.name;
     }
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool samePose(const Pose& a, const Pose& b) {
+    return std::memcmp(a.R.data(), b.R.data(), 9 * sizeof(double)) == 0 &&
+           std::memcmp(a.p_mm.data(), b.p_mm.data(), 3 * sizeof(double)) == 0;
+}
+
+// The planar joint's fast barrier path must give the general path's bits (the study's
+// results depend on them): whole zones, every bound, end pose, rest and Newton step
+// count, over random slacks, sockets, found and start poses, for both ligament laws.
+TEST(NeutralZone, PlanarFastPathGivesTheGeneralPathsBits) {
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> slack(1.0, 1.07), socket_y(-1.35, -0.9), unit(-1, 1);
+    int zones = 0, steps = 0;
+    for (const char* file : {"planar_ankle.xml", "planar_ankle_blankevoort.xml"}) {
+        for (int k = 0; k < 50; ++k) {
+            ModelDescription model = test::referenceModel(file);
+            for (Ligament& l : model.ligaments) l.slack_value = slack(rng);
+            model.contacts[0].first.centre_mm.y() = socket_y(rng);
+            AnkleSystem system(model);
+            StaticsSolver solver(system, model.solver);
+            ASSERT_TRUE(solver.loads().planarPath());
+            const RestLocation rest = solveRest(solver, Pose{});
+            GenVector du(3);
+            du << 0.02 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng);
+            const Pose reference, moved = solver.loads().displaced(Pose{}, du);
+            for (const Pose* found : {&rest.equilibrium.pose, &moved}) {
+                for (const Pose* start : {&reference, &moved}) {
+                    const NeutralZone fast = neutralZone(solver.loads(), *found, *start, BarrierPath::Fast);
+                    const NeutralZone general = neutralZone(solver.loads(), *found, *start, BarrierPath::General);
+                    ASSERT_EQ(fast.exists, general.exists) << file << " " << k;
+                    ASSERT_EQ(fast.bounded, general.bounded) << file << " " << k;
+                    ASSERT_EQ(fast.newton_steps, general.newton_steps) << file << " " << k;
+                    ASSERT_TRUE(samePose(fast.rest, general.rest)) << file << " " << k;
+                    ASSERT_EQ(fast.ranges.size(), general.ranges.size());
+                    for (size_t i = 0; i < fast.ranges.size(); ++i) {
+                        const ZoneRange &a = fast.ranges[i], &b = general.ranges[i];
+                        ASSERT_TRUE(sameBits(a.lo, b.lo) && sameBits(a.hi, b.hi)) << file << " " << k << " " << a.name;
+                        ASSERT_TRUE(samePose(a.lo_pose, b.lo_pose) && samePose(a.hi_pose, b.hi_pose)) << a.name;
+                    }
+                    zones += fast.exists;
+                    steps += fast.newton_steps;
+                }
+            }
+        }
+    }
+    EXPECT_GT(zones, 120);    // most models here have a zone to bound
+    EXPECT_GT(steps, 50000);  // and the barrier paths take many Newton steps
 }
 
 }  // namespace

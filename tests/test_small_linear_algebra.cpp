@@ -52,5 +52,42 @@ TEST(SmallLinearAlgebra, LuSolveIsEigensToTheBit) {
     }
 }
 
+// The neutral zone's barrier systems (3 × 3, and 4 × 4 in phase I), with a diagonal shift.
+TEST(SmallLinearAlgebra, ShiftedCholeskySolveAndDotAreEigensToTheBit) {
+    using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1>;
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 7, 7>;
+    std::mt19937_64 rng(14);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int solved = 0, failed = 0;
+    for (int k = 0; k < 200000; ++k) {
+        const int n = 3 + k % 2;
+        Matrix K(n, n);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) K(i, j) = u(rng) * std::pow(10.0, 3 * u(rng));
+        if (k % 3 != 0) K = (K * K.transpose()).eval();  // positive (semi)definite; else indefinite
+        if (k % 5 == 0) K(1, 0) = 0;
+        Vector b(n);
+        for (int i = 0; i < n; ++i) b[i] = k % 7 == 0 && i == 1 ? 0.0 : u(rng);
+        const double shift = k % 4 == 0 ? 0.0 : std::pow(10.0, 6 * u(rng));
+        Matrix A = K;
+        A.diagonal().array() += shift;
+        const Eigen::LLT<Matrix> llt(A);
+        double x[4];
+        const bool ours = shiftedCholeskySolve4(K, shift, b.data(), x);
+        ASSERT_EQ(llt.info() == Eigen::Success, ours) << K;
+        if (!ours) {
+            ++failed;
+            continue;
+        }
+        ++solved;
+        const Vector eigen = llt.solve(b);
+        ASSERT_EQ(0, std::memcmp(eigen.data(), x, n * sizeof(double))) << K << "\n" << eigen;
+        const double dot = b.dot(eigen), our_dot = dynamicDot4(b.data(), x, n);
+        ASSERT_EQ(0, std::memcmp(&dot, &our_dot, sizeof dot));
+    }
+    EXPECT_GT(solved, 50000);
+    EXPECT_GT(failed, 10000);
+}
+
 }  // namespace
 }  // namespace ankle
