@@ -119,31 +119,32 @@ Distance distanceDerivatives(const Pose& pose, const Eigen::Vector3d& on_fixed, 
 
 // The planar joint's fast path. Its mobilities are the displacement's components 2, 3
 // and 4 (θz, x, y), and with every point in the plane and the pose a rotation about z,
-// every z component below is an exact zero. The general path's sums then have at most
-// two non-zero terms, so their order cannot round otherwise, and the mobilities' map Hᵀ
-// picks an entry exactly wherever that entry is not zero. So the fast path does the
-// general path's operations on the same values for the picked entries only, keeping the
-// zero terms so that a zero's sign is the same too, and hands a sum that came out zero
-// (where Hᵀ's zero terms could give it the other sign) back to the general path.
-// tests/test_neutral_zone.cpp checks whole zones bit for bit against the general path.
+// every z component below is an exact zero. Then each of the general path's sums has at
+// most two non-zero terms, so its order cannot round otherwise; leaving out its zero
+// terms leaves every non-zero result as it is (only a zero's sign could differ); and
+// the mobilities' map Hᵀ picks an entry exactly wherever the entry is not zero. So the
+// fast path does the general path's operations, less the zero terms, for the picked
+// entries only, and hands a sum that came out zero (whose sign Hᵀ's zero terms decide)
+// back to the general path. tests/test_neutral_zone.cpp checks whole zones bit for bit.
 bool planarPose(const Pose& pose) {
     const Eigen::Matrix3d& R = pose.R;
     return R(0, 2) == 0 && R(1, 2) == 0 && R(2, 0) == 0 && R(2, 1) == 0 && pose.p_mm.z() == 0;
 }
 
-// r = R m as Eigen sums it.
-Eigen::Vector3d rotated(const Eigen::Matrix3d& R, const Eigen::Vector3d& m) {
-    return {R(0, 0) * m[0] + R(0, 1) * m[1] + R(0, 2) * m[2], R(1, 0) * m[0] + R(1, 1) * m[1] + R(1, 2) * m[2],
-            R(2, 0) * m[0] + R(2, 1) * m[1] + R(2, 2) * m[2]};
-}
-
-// Rows m = 0..2, columns θz, x, y of G = [−[r]×, I].
-struct PlanarG {
-    double g[3][3];
-    explicit PlanarG(const Eigen::Vector3d& r) : g{{-r[1], 1, 0}, {r[0], 0, 1}, {-0.0, 0, 0}} {}
+// The in-plane components of r = R m, and d = r + p − c.
+struct PlanarArm {
+    double r0, r1, d0, d1;
+    PlanarArm(const Pose& pose, const Eigen::Vector3d& m, const Eigen::Vector3d& c) {
+        const Eigen::Matrix3d& R = pose.R;
+        r0 = R(0, 0) * m[0] + R(0, 1) * m[1];
+        r1 = R(1, 0) * m[0] + R(1, 1) * m[1];
+        d0 = r0 + pose.p_mm[0] - c[0];
+        d1 = r1 + pose.p_mm[1] - c[1];
+    }
 };
 
 // distanceDerivatives() in θz, x, y: the gradient's and the Hessian's picked entries.
+// There G's columns are (−r1, r0, −0), e_x and e_y, and P = I − u uᵀ.
 struct PlanarDistance {
     double l_mm = 0;
     double gradient[3];
@@ -153,26 +154,24 @@ struct PlanarDistance {
 PlanarDistance planarDistanceDerivatives(const Pose& pose, const Eigen::Vector3d& on_fixed,
                                          const Eigen::Vector3d& on_moving) {
     PlanarDistance out;
-    const Eigen::Vector3d r = rotated(pose.R, on_moving);
-    const Eigen::Vector3d& p = pose.p_mm;
-    const double d[3] = {r[0] + p[0] - on_fixed[0], r[1] + p[1] - on_fixed[1], r[2] + p[2] - on_fixed[2]};
-    out.l_mm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const double u[3] = {d[0] / out.l_mm, d[1] / out.l_mm, d[2] / out.l_mm};
-    out.gradient[0] = r[0] * u[1] - r[1] * u[0];
-    out.gradient[1] = u[0];
-    out.gradient[2] = u[1];
-    double P[3][3];  // I − u uᵀ
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) P[i][j] = (i == j ? 1.0 : 0.0) - u[i] * u[j];
-    const PlanarG G(r);
-    double T[3][3];  // Gᵀ P, rows θz, x, y
-    for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < 3; ++k) T[a][k] = G.g[0][a] * P[0][k] + G.g[1][a] * P[1][k] + G.g[2][a] * P[2][k];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-            out.hessian[a][b] = (T[a][0] * G.g[0][b] + T[a][1] * G.g[1][b] + T[a][2] * G.g[2][b]) / out.l_mm;
-    const double u_dot_r = u[0] * r[0] + u[1] * r[1] + u[2] * r[2];
-    out.hessian[0][0] += 0.5 * (u[2] * r[2] + r[2] * u[2]) - u_dot_r * 1.0;
+    const PlanarArm arm(pose, on_moving, on_fixed);
+    const double r0 = arm.r0, r1 = arm.r1;
+    out.l_mm = std::sqrt(arm.d0 * arm.d0 + arm.d1 * arm.d1);
+    const double l = out.l_mm;
+    const double u0 = arm.d0 / l, u1 = arm.d1 / l;
+    out.gradient[0] = r0 * u1 - r1 * u0;
+    out.gradient[1] = u0;
+    out.gradient[2] = u1;
+    const double p00 = 1.0 - u0 * u0, p01 = 0.0 - u0 * u1, p10 = 0.0 - u1 * u0, p11 = 1.0 - u1 * u1;
+    const double t0 = -r1 * p00 + r0 * p10, t1 = -r1 * p01 + r0 * p11;  // (Gᵀ P)'s θ row
+    double(&H)[3][3] = out.hessian;
+    H[0][0] = (t0 * -r1 + t1 * r0) / l - (u0 * r0 + u1 * r1);
+    H[0][1] = H[1][0] = t0 / l;
+    H[0][2] = H[2][0] = t1 / l;
+    H[1][1] = p00 / l;
+    H[1][2] = p01 / l;
+    H[2][1] = p10 / l;
+    H[2][2] = p11 / l;
     return out;
 }
 
@@ -443,20 +442,21 @@ private:
     // non-zero barrier's entry it is added to as it is, whatever its sign.
     void addPlanarDistance(const Pose& pose, double t, BigVector& g, BigMatrix& K) const {
         double dg[3] = {0, 0, 0}, dK[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-        const Eigen::Vector3d& p = pose.p_mm;
         for (size_t k = 0; k < moving_points_.size(); ++k) {
-            const Eigen::Vector3d r = rotated(pose.R, moving_points_[k]);
-            const Eigen::Vector3d& c = start_points_[k];
-            const double d[3] = {r[0] + p[0] - c[0], r[1] + p[1] - c[1], r[2] + p[2] - c[2]};
-            dg[0] += 2 * (r[0] * d[1] - r[1] * d[0]);
-            dg[1] += 2 * d[0];
-            dg[2] += 2 * d[1];
-            const PlanarG G(r);
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b)
-                    dK[a][b] += (2 * G.g[0][a]) * G.g[0][b] + (2 * G.g[1][a]) * G.g[1][b] + (2 * G.g[2][a]) * G.g[2][b];
-            const double d_dot_r = d[0] * r[0] + d[1] * r[1] + d[2] * r[2];
-            dK[0][0] += (d[2] * r[2] + r[2] * d[2]) - 2 * d_dot_r * 1.0;
+            const PlanarArm arm(pose, moving_points_[k], start_points_[k]);
+            const double r0 = arm.r0, r1 = arm.r1, d0 = arm.d0, d1 = arm.d1;
+            dg[0] += 2 * (r0 * d1 - r1 * d0);
+            dg[1] += 2 * d0;
+            dg[2] += 2 * d1;
+            // 2 Gᵀ G, then the rotation's second-order term.
+            dK[0][0] += (2 * -r1) * -r1 + (2 * r0) * r0;
+            dK[0][1] += (2 * -r1) * 1.0;
+            dK[0][2] += (2 * r0) * 1.0;
+            dK[1][0] += 2 * -r1;
+            dK[1][1] += 2.0;
+            dK[2][0] += 2 * r0;
+            dK[2][2] += 2.0;
+            dK[0][0] += 0.0 - 2 * (d0 * r0 + d1 * r1);
         }
         for (int a = 0; a < 3; ++a) {
             g[a] += t * dg[a];
