@@ -196,7 +196,8 @@ public:
 
     double maxLimit(const Pose& pose) const {
         double m = -INFINITY;
-        for (const Limit& c : limits_) m = std::max(m, h(c, pose));
+        const bool in_plane = inPlane(pose);
+        for (const Limit& c : limits_) m = std::max(m, h(c, pose, in_plane));
         return m;
     }
     int constraints() const { return static_cast<int>(limits_.size()); }
@@ -246,9 +247,15 @@ public:
     }
 
 private:
-    static double h(const Limit& c, const Pose& pose) {
+    // The constraint's value; `in_plane`: by the planar fast path's arithmetic (same bits).
+    static double h(const Limit& c, const Pose& pose, bool in_plane = false) {
+        if (in_plane) {
+            const PlanarArm arm(pose, c.on_moving_mm, c.on_fixed_mm);
+            return c.sign * (std::sqrt(arm.d0 * arm.d0 + arm.d1 * arm.d1) - c.limit_mm);
+        }
         return c.sign * ((pose.toFixed(c.on_moving_mm) - c.on_fixed_mm).norm() - c.limit_mm);
     }
+    bool inPlane(const Pose& pose) const { return planar_ && planarPose(pose); }
 
     // step = −(K + λI)⁻¹ g by Cholesky; false where K + λI is not positive definite. The
     // planar fast path's systems (3 × 3, 4 × 4 in phase I) are written out, Eigen's bits.
@@ -277,8 +284,15 @@ private:
             case Goal::Coordinate: return sign_ * zoneCoordinate(pose, coordinate_);
             case Goal::Distance: {
                 double sum = 0;
-                for (size_t k = 0; k < moving_points_.size(); ++k)
-                    sum += (pose.toFixed(moving_points_[k]) - start_points_[k]).squaredNorm();
+                const bool in_plane = inPlane(pose);
+                for (size_t k = 0; k < moving_points_.size(); ++k) {
+                    if (in_plane) {
+                        const PlanarArm arm(pose, moving_points_[k], start_points_[k]);
+                        sum += arm.d0 * arm.d0 + arm.d1 * arm.d1;
+                    } else {
+                        sum += (pose.toFixed(moving_points_[k]) - start_points_[k]).squaredNorm();
+                    }
+                }
                 return sum;
             }
         }
@@ -287,7 +301,7 @@ private:
 
     // f = t·objective − Σ log(a_i), a_i = s − h_i (phase I) or −h_i; false if infeasible.
     bool evaluate(const Pose& pose, double s, double t, double& f, BigVector* g, BigMatrix* K) const {
-        if (g && planar_ && planarPose(pose)) {
+        if (g && inPlane(pose)) {
             switch (planarBarrier(pose, s, t, f, *g, *K)) {
                 case Planar::Infeasible: return false;
                 case Planar::Done: return addGoal(pose, s, t, f, *g, *K, true);
@@ -305,10 +319,11 @@ private:
         Vector6 g6 = Vector6::Zero(), k_us = Vector6::Zero();
         Matrix6 K6 = Matrix6::Zero();
         double g_s = 0, k_ss = 0;
+        const bool in_plane = !g && inPlane(pose);
         for (const Limit& c : limits_) {
             double a;
             if (!g) {
-                a = (phase_one ? s : 0) - h(c, pose);
+                a = (phase_one ? s : 0) - h(c, pose, in_plane);
                 if (!(a > 0)) return false;
                 f -= std::log(a);
                 continue;
