@@ -131,6 +131,38 @@ bool planarPose(const Pose& pose) {
     return R(0, 2) == 0 && R(1, 2) == 0 && R(2, 0) == 0 && R(2, 1) == 0 && pose.p_mm.z() == 0;
 }
 
+// Pose::displaced() for a planar pose, written out: AngleAxis::toRotationMatrix() and the
+// 3 × 3 product as Eigen does them. A rotation about z has at most two non-zero terms in
+// each of the product's sums, so their order cannot round otherwise; every term is kept,
+// so that even a zero entry's sign is the same.
+Pose displacedInPlane(const Pose& pose, const Vector6& d) {
+    if (d[0] != 0 || d[1] != 0 || d[5] != 0) return pose.displaced(d);
+    double dR[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const double angle = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (angle > 0) {
+        const double axis[3] = {d[0] / angle, d[1] / angle, d[2] / angle};
+        const double sine = std::sin(angle), c = std::cos(angle);
+        const double sin_axis[3] = {sine * axis[0], sine * axis[1], sine * axis[2]};
+        const double cos1_axis[3] = {(1 - c) * axis[0], (1 - c) * axis[1], (1 - c) * axis[2]};
+        double tmp = cos1_axis[0] * axis[1];
+        dR[0][1] = tmp - sin_axis[2];
+        dR[1][0] = tmp + sin_axis[2];
+        tmp = cos1_axis[0] * axis[2];
+        dR[0][2] = tmp + sin_axis[1];
+        dR[2][0] = tmp - sin_axis[1];
+        tmp = cos1_axis[1] * axis[2];
+        dR[1][2] = tmp - sin_axis[0];
+        dR[2][1] = tmp + sin_axis[0];
+        for (int i = 0; i < 3; ++i) dR[i][i] = cos1_axis[i] * axis[i] + c;
+    }
+    Pose out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            out.R(i, j) = dR[i][0] * pose.R(0, j) + dR[i][1] * pose.R(1, j) + dR[i][2] * pose.R(2, j);
+    for (int i = 0; i < 3; ++i) out.p_mm[i] = pose.p_mm[i] + d[3 + i];
+    return out;
+}
+
 // The in-plane components of r = R m, and d = r + p − c.
 struct PlanarArm {
     double r0, r1, d0, d1;
@@ -276,7 +308,10 @@ private:
         return planar_ ? dynamicDot4(a.data(), b.data(), static_cast<int>(a.size())) : a.dot(b);
     }
 
-    Pose displaced(const Pose& pose, const BigVector& step) const { return pose.displaced(H_ * step.head(n_)); }
+    Pose displaced(const Pose& pose, const BigVector& step) const {
+        const Vector6 d = H_ * step.head(n_);
+        return inPlane(pose) ? displacedInPlane(pose, d) : pose.displaced(d);
+    }
 
     double objective(const Pose& pose, double s) const {
         switch (goal_) {
