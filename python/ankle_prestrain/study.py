@@ -14,7 +14,9 @@ class Study:
 
     def __init__(self, directory, run):
         self.directory = directory
-        self.run = run  # planned, reused, computed, accepted, recorded, summarized, wall_s
+        # planned, reused, computed, accepted, recorded, summarized, wall_s; for a precision
+        # study precision (per run), precision_deg, max_models, reused
+        self.run = run
 
     @property
     def summary(self):
@@ -38,15 +40,25 @@ class Study:
         return pandas.json_normalize(records)
 
     def __repr__(self):
+        if "precision" in self.run:
+            counts = [r["candidates"] for r in self.run["precision"]]
+            return f"Study({self.directory!r}, to {self.run['precision_deg']} deg: {counts} candidates)"
         return f"Study({self.directory!r}, {self.run['accepted']} of {self.run['planned']} accepted)"
 
 
 def run_study(path=None, out=None, models=None, threads=None, progress=True, resume=False, precision=None,
-              max_models=None):
+              max_models=None, records=None):
     """Runs the study at `path` (the embedded Table 1 study if None) into `out` (a new
     temporary directory if None), as `ankle study` does: `models` candidates per run (the
     description's count if None), on `threads` threads (every core if None), with the
-    progress line on stderr, continuing an interrupted run with resume=True.
+    progress line on stderr. `records` is what candidates.jsonl keeps of each candidate:
+    "compact" (what the summary, report and resume need) or "full" (every approach's curve,
+    slack lengths, rest and solver statistics too), as `--records`; ValueError otherwise.
+
+    resume=True continues the study in `out` from its records, as `ankle study --resume`:
+    the study, `models` and `records` it holds are used unless given (then `path` may be
+    None); resuming with another `records` than the directory's raises InputError, nothing
+    written. Without a study in `out`, it starts afresh.
 
     The GIL is released while it runs. Ctrl-C (SIGINT) stops it after the candidates in
     progress, their records kept, and raises KeyboardInterrupt; SIGTERM raises SystemExit.
@@ -55,22 +67,27 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
     With `precision` (deg), as `ankle study --precision`: each run grows in batches until
     every approach's mean-error interval has that half-width and the best approach is
     separated from the second, or until `max_models` per run (20000 if None); the Study's
-    `run["precision"]` then says per run the candidates it took. Such a study is not resumed.
+    `run["precision"]` then says per run the candidates it took. `models` is refused with
+    it, and `max_models` without it (ValueError). Such a study appends its records as they
+    come and resumes like any other: resume=True continues an interrupted or complete
+    precision study to the bytes of one never stopped, to the target in its study.json when
+    `precision` is None (another target is refused).
     """
     if out is None:
         out = tempfile.mkdtemp(prefix="ankle_study_")
     out = os.fspath(out)
-    if precision is not None:
-        runs = _core.run_study_to_precision("" if path is None else os.fspath(path), out, float(precision),
-                                            20000 if max_models is None else int(max_models),
-                                            0 if threads is None else int(threads), bool(progress))
-        return Study(out, {"precision": runs})
     run = _core.run_study("" if path is None else os.fspath(path), out, 0 if models is None else int(models),
-                          0 if threads is None else int(threads), bool(progress), bool(resume))
+                          0 if threads is None else int(threads), bool(progress), bool(resume),
+                          None if records is None else str(records),
+                          None if precision is None else float(precision),
+                          None if max_models is None else int(max_models))
     stopped_by = run.pop("interrupted_by")
     if stopped_by:
-        message = (f"study interrupted: {run['recorded']} of {run['planned']} candidates recorded in {out}; "
-                   f"continue with run_study(..., out={out!r}, resume=True)")
+        if "precision" in run:
+            done = f"{out} holds the records so far"
+        else:
+            done = f"{run['recorded']} of {run['planned']} candidates recorded in {out}"
+        message = f"study interrupted: {done}; continue with run_study(..., out={out!r}, resume=True)"
         if stopped_by == signal.SIGINT:
             raise KeyboardInterrupt(message)
         print(message, file=sys.stderr)

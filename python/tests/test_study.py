@@ -1,4 +1,5 @@
-"""run_study(): a small study's summary and records, bad input, and Ctrl-C."""
+"""run_study(): a small study's summary and records, bad input, Ctrl-C, the records' detail,
+and a precision study interrupted and resumed."""
 import json
 import os
 import shutil
@@ -139,3 +140,119 @@ def test_run_study_to_precision(source_dir, tmp_path):
         ap.run_study(study, out=tmp_path / "bad", precision=0)
     with pytest.raises(ValueError):
         ap.run_study(study, out=tmp_path / "bad", precision=0.05, max_models=50)
+
+
+def test_records_detail(tmp_path):
+    compact = ap.run_study(out=tmp_path / "compact", models=1, threads=2, progress=False)
+    full = ap.run_study(out=tmp_path / "full", models=1, threads=2, progress=False, records="full")
+    for study, detail in ((compact, "compact"), (full, "full")):
+        with open(os.path.join(study.directory, "study.json")) as f:
+            assert json.load(f)["records"] == detail
+    # Only full records keep the solver statistics and every approach's curve.
+    assert all("stats" not in r["reference"] and "dtheta_deg" not in r["approaches"][0]
+               for r in compact.candidates())
+    assert all("stats" in r["reference"] and "dtheta_deg" in r["approaches"][0] for r in full.candidates())
+    with pytest.raises(ValueError, match="records 'partial': expected compact or full"):
+        ap.run_study(out=tmp_path / "bad", models=1, progress=False, records="partial")
+    assert not (tmp_path / "bad").exists()
+
+
+def test_resume_keeps_the_directorys_records_and_refuses_others(tmp_path):
+    out = tmp_path / "full"
+    ap.run_study(out=out, models=1, threads=2, progress=False, records="full")
+    before = {name: (out / name).read_bytes() for name in ("candidates.jsonl", "study.json", "summary.json")}
+    with pytest.raises(ap.InputError, match=r'study\.json: the directory holds full records; resume it with '
+                                             r'records="full"') as refused:
+        ap.run_study(out=out, resume=True, records="compact", progress=False)
+    assert refused.value.file == os.path.join(str(out), "study.json")
+    assert {name: (out / name).read_bytes() for name in before} == before  # nothing written
+    # Unless told, the study, its --models and its detail are the directory's.
+    resumed = ap.run_study(out=out, resume=True, threads=1, progress=False)
+    assert resumed.run["reused"] == 4 and resumed.run["computed"] == 0
+    assert (out / "candidates.jsonl").read_bytes() == before["candidates.jsonl"]
+    assert (out / "summary.json").read_bytes() == before["summary.json"]
+
+
+PRECISION = dict(precision=0.25, max_models=300)  # run a converges at 200 candidates, b stops at 300
+
+
+@pytest.fixture(scope="module")
+def precision_study(source_dir, tmp_path_factory):
+    study = source_dir / "tests" / "data" / "study_precision_small.xml"
+    out = tmp_path_factory.mktemp("precision")
+    return study, ap.run_study(study, out=out, threads=2, progress=False, **PRECISION)
+
+
+PRECISION_OUTPUTS = ("candidates.jsonl", "summary.json", "precision.json", "report.md")
+
+
+def same_outputs(a, b):
+    return [name for name in PRECISION_OUTPUTS
+            if open(os.path.join(a, name), "rb").read() != open(os.path.join(b, name), "rb").read()]
+
+
+def test_precision_study_is_the_commands(precision_study, ankle_executable, tmp_path):
+    study, s = precision_study
+    counts = [r["candidates"] for r in s.run["precision"]]
+    assert max(counts) > 100, counts  # several batches, so that a resume crosses their checks
+    assert len(s.candidates()) == sum(counts) == s.summary["candidates"]
+    run = subprocess.run([str(ankle_executable), "study", str(study), "--precision", "0.25", "--max-models", "300",
+                          "--threads", "1", "--quiet", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert same_outputs(s.directory, tmp_path) == []
+
+
+PRECISION_SCRIPT = textwrap.dedent("""
+    import sys
+    import ankle_prestrain as ap
+    try:
+        ap.run_study(sys.argv[1], out=sys.argv[2], threads=2, progress=False, precision=0.25, max_models=300)
+    except KeyboardInterrupt as e:
+        print("KeyboardInterrupt:", e)
+        sys.exit(130)
+    print("finished")
+""")
+
+
+def test_precision_study_interrupted_and_resumed(precision_study, tmp_path):
+    study, fresh = precision_study
+    out = tmp_path / "study"
+    records = out / "candidates.jsonl"
+    proc = subprocess.Popen([sys.executable, "-c", PRECISION_SCRIPT, str(study), str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=child_environment())
+    deadline = time.monotonic() + 120
+    while not (records.exists() and records.stat().st_size > 0):
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 130, (stdout, stderr)
+    assert stdout.startswith(f"KeyboardInterrupt: study interrupted: {out} holds the records so far; continue with "
+                             f"run_study(..., out={str(out)!r}, resume=True)"), stdout
+    assert not (out / "summary.json").exists()
+    lines = records.read_text().splitlines()
+    assert 0 < len(lines) < len(fresh.candidates())
+    for line in lines:
+        json.loads(line)  # every record complete
+    with pytest.raises(ap.InputError, match='holds compact records; resume it with records="compact"'):
+        ap.run_study(out=out, resume=True, records="full", progress=False)
+    with pytest.raises(RuntimeError, match="another study or precision target"):
+        ap.run_study(out=out, resume=True, precision=0.2, progress=False)
+    # The study and the target from study.json; the bytes of the study never stopped, and again
+    # when the complete study is resumed.
+    for attempt in ("interrupted", "complete"):
+        resumed = ap.run_study(out=out, resume=True, threads=1, progress=False)
+        assert resumed.run["precision"] == fresh.run["precision"], attempt
+        assert resumed.run["precision_deg"] == 0.25 and resumed.run["max_models"] == 300
+        assert same_outputs(fresh.directory, out) == [], attempt
+    assert resumed.run["reused"] == len(fresh.candidates())
+
+
+def test_precision_arguments(precision_study, tmp_path):
+    study, _ = precision_study
+    with pytest.raises(ValueError, match="excludes models"):
+        ap.run_study(study, out=tmp_path / "bad", precision=0.25, models=10)
+    with pytest.raises(ValueError, match="max_models needs precision"):
+        ap.run_study(study, out=tmp_path / "bad", max_models=300)
+    assert not (tmp_path / "bad").exists()
