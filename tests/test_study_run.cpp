@@ -471,3 +471,27 @@ TEST(JsonReader, ParsesWhatTheWriterWrites) {
 
 }  // namespace
 }  // namespace ankle
+
+namespace ankle {
+namespace {
+
+// A variant whose no-load equilibria form a zone: its rest is the rest rule's pose of that
+// zone, whichever solver path reached the zone. (Default study, run 2, candidate 173,
+// approach random #1: Newton from the reference pose stalls; a damped step on the normal
+// equations meets the tolerance at a root on the zone's edge, 2° from the rule's pose,
+// which is why that step is not taken without a load.)
+TEST(StudyCandidate, ARestInANeutralZoneIsTheRestRulesPose) {
+    const StudyDescription study = readDefaultStudy();
+    CandidateEvaluator evaluator(study);
+    const CandidateRecord r = evaluator.evaluate(1, 173);
+    ASSERT_TRUE(r.accepted) << r.reject_reason << ": " << r.reject_detail;
+    ASSERT_GT(r.approach_zone.size(), 3u);
+    const ZoneBounds& zone = r.approach_zone[3];
+    ASSERT_TRUE(zone.wide());
+    EXPECT_NEAR(zone.lo[0], 0.74316, 1e-4);
+    EXPECT_NEAR(zone.hi[0], 3.15626, 1e-4);
+    EXPECT_NEAR(r.approach_rest[3][0], 0.74316, 1e-4);
+}
+
+}  // namespace
+}  // namespace ankle
