@@ -97,11 +97,12 @@ struct BenchArgs {
 int benchReportStage(const BenchArgs& a) {
     const PhaseClock read_clock;
     const StudyDescription study = studyFromManifest(readManifest(a.records + "/" + study_files::kManifest));
-    CandidateFileContents contents = readCandidateFile(a.records + "/" + study_files::kCandidates, study);
+    // The records alone (not their 4 kB lines), as a resume or merge streams them.
     std::vector<CandidateRecord> records;
-    records.reserve(contents.records.size());
-    for (StoredRecord& r : contents.records) records.push_back(std::move(r.record));
-    contents = {};
+    {
+        CandidateReader reader(a.records + "/" + study_files::kCandidates, study);
+        for (StoredRecord s; reader.next(s);) records.push_back(std::move(s.record));
+    }
     const PhaseTime read_time = read_clock.elapsed();
     std::string pattern = (std::filesystem::temp_directory_path() / "ankle-bench-XXXXXX").string();
     if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a scratch directory in /tmp");

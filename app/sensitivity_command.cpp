@@ -120,7 +120,8 @@ int mergeSensitivity(const std::vector<std::string>& dirs, const std::string& ou
     std::vector<SampleOutputs> all;
     for (std::size_t i = 0; i < dirs.size(); ++i) {
         const StudyManifest m = readManifest(dirs[i] + "/" + study_files::kManifest);
-        const JsonValue s = parseJson(readText(dirs[i] + "/" + kShardFile));
+        const JsonDocument doc = parseJson(readText(dirs[i] + "/" + kShardFile));
+        const JsonValue& s = doc.root();
         const Shard shard = parseShard(s.at("shard").asString());
         if (i == 0) {
             first = m;

@@ -157,7 +157,7 @@ TEST(ReferencePrestrain, ACandidateIsAPureFunctionOfSeedRunAndIndexAndItsRecordR
     second.evaluate(0, 1);
     EXPECT_EQ(recordJsonLine(s, second.evaluate(0, 3)), a);
     EXPECT_NE(a.find("\"rest_strain_target\":"), std::string::npos);
-    const CandidateRecord back = recordFromJson(s, parseJson(a));
+    const CandidateRecord back = recordFromJsonLine(s, a);
     EXPECT_EQ(recordJsonLine(s, back), a);
     EXPECT_EQ(back.rest_strain_target.size(), 6u);
 }

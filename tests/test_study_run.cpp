@@ -86,7 +86,7 @@ TEST_F(StudyDirectory, OneRecordPerCandidateInOrder) {
     int n = 0;
     const StudyDescription study = smallStudy();
     while (std::getline(lines, line)) {
-        const CandidateRecord r = recordFromJson(study, parseJson(line));
+        const CandidateRecord r = recordFromJsonLine(study, line);
         EXPECT_EQ(r.run, n / 6);
         EXPECT_EQ(r.index, n % 6);
         ++n;
@@ -244,14 +244,16 @@ TEST_F(StudyDirectory, AnUnfinishedDirectoryShowsNoSummary) {
     run("stale", 1, Shard{0, 2});  // a shard never writes them
     EXPECT_FALSE(fs::exists(root_ / "stale" / study_files::kSummary));
     EXPECT_FALSE(fs::exists(root_ / "stale" / study_files::kReport));
-    const JsonValue manifest = parseJson(file("stale", study_files::kManifest));
+    const JsonDocument manifest_doc = parseJson(file("stale", study_files::kManifest));
+    const JsonValue& manifest = manifest_doc.root();
     EXPECT_TRUE(manifest.at("finished").asBool());
     EXPECT_EQ(manifest.at("shard").asString(), "0/2");
 }
 
 TEST_F(StudyDirectory, SummaryHasEveryField) {
     reference();
-    const JsonValue s = parseJson(reference_summary_);
+    const JsonDocument doc = parseJson(reference_summary_);
+    const JsonValue& s = doc.root();
     EXPECT_EQ(s.at("study_file").asString(), std::string(ANKLE_SOURCE_DIR) + "/xml/small.xml");
     EXPECT_EQ(s.at("candidates").asInt(), 12);
     const int accepted = s.at("accepted").asInt();
@@ -287,8 +289,8 @@ TEST_F(StudyDirectory, SummaryHasEveryField) {
             EXPECT_LE(e.at("avg").asNumber(), e.at("max").asNumber());
         }
         int rejected = 0;
-        for (const auto& [why, n] : run.at("rejections").members()) {
-            EXPECT_NE(why.find(" ("), std::string::npos) << why;  // "reason (variant)"
+        for (const JsonValue& n : run.at("rejections").members()) {
+            EXPECT_NE(n.key().find(" ("), std::string::npos) << n.key();  // "reason (variant)"
             rejected += n.asInt();
         }
         EXPECT_EQ(rejected + acc, 6);
@@ -301,8 +303,9 @@ TEST_F(StudyDirectory, SummaryStatisticsFollowTheirDefinitions) {
     const StudyDescription study = smallStudy();
     std::vector<CandidateRecord> records;
     std::istringstream lines(reference_);
-    for (std::string line; std::getline(lines, line);) records.push_back(recordFromJson(study, parseJson(line)));
-    const JsonValue s = parseJson(reference_summary_);
+    for (std::string line; std::getline(lines, line);) records.push_back(recordFromJsonLine(study, line));
+    const JsonDocument doc = parseJson(reference_summary_);
+    const JsonValue& s = doc.root();
     for (int r = 0; r < 2; ++r) {
         double sum = 0, max = 0, err_sum = 0, err_max = 0;
         int slack = 0, n = 0;
@@ -332,7 +335,7 @@ TEST(StudyRecords, ReadBackExactly) {
         const CandidateRecord r = evaluator.evaluate(1, j);
         const std::string line = recordJsonLine(study, r);
         EXPECT_EQ(line.find('\n'), std::string::npos);
-        const CandidateRecord back = recordFromJson(study, parseJson(line));
+        const CandidateRecord back = recordFromJsonLine(study, line);
         EXPECT_EQ(recordJsonLine(study, back), line);
         EXPECT_EQ(back.slack_mm, r.slack_mm);
         EXPECT_EQ(back.reference.dtheta_deg, r.reference.dtheta_deg);
@@ -359,7 +362,7 @@ TEST(StudyRecords, CompactAndFullRecordsReadBackExactly) {
             const CandidateRecord& r = original.back();
             for (RecordDetail detail : {RecordDetail::Compact, RecordDetail::Full}) {
                 const std::string line = recordJsonLine(study, r, detail);
-                const CandidateRecord back = recordFromJson(study, parseJson(line));
+                const CandidateRecord back = recordFromJsonLine(study, line);
                 EXPECT_EQ(recordJsonLine(study, back, detail), line);
                 EXPECT_EQ(back.accepted, r.accepted);
                 EXPECT_EQ(back.reject_reason, r.reject_reason);
@@ -415,7 +418,7 @@ TEST(StudyRecords, FreeJointRecordsReadBack) {
     const CandidateRecord r = evaluator.evaluate(0, 0);
     const std::string line = recordJsonLine(study, r);
     EXPECT_NE(line.find("\"internal_rotation_deg\""), std::string::npos);
-    const CandidateRecord back = recordFromJson(study, parseJson(line));
+    const CandidateRecord back = recordFromJsonLine(study, line);
     EXPECT_EQ(recordJsonLine(study, back), line);
     EXPECT_EQ(back.rest_z_mm, r.rest_z_mm);
     EXPECT_EQ(back.model.ligaments[0].origin.point_mm.z(), r.model.ligaments[0].origin.point_mm.z());
@@ -432,7 +435,7 @@ TEST(StudyRecords, BlankevoortRecordsKeepTheirLawsParameters) {
     EXPECT_NE(line.find("\"stiffness_N\""), std::string::npos);
     EXPECT_EQ(line.find("\"A_N\""), std::string::npos);
     EXPECT_EQ(line.find("\"transition_strain\""), std::string::npos);  // not perturbed
-    const CandidateRecord back = recordFromJson(study, parseJson(line));
+    const CandidateRecord back = recordFromJsonLine(study, line);
     EXPECT_EQ(recordJsonLine(study, back), line);
     EXPECT_EQ(back.model.ligaments[4].parameters.at("stiffness"), r.model.ligaments[4].parameters.at("stiffness"));
     EXPECT_NE(r.model.ligaments[4].parameters.at("stiffness"), study.base.ligaments[4].parameters.at("stiffness"));
@@ -449,15 +452,16 @@ TEST(StudyRecords, ARejectedGeometryRecordsItsReason) {
         EXPECT_EQ(r.reject_reason, "invalid_geometry");
         EXPECT_NE(r.reject_detail.find("radius"), std::string::npos);
         const std::string line = recordJsonLine(study, r);
-        EXPECT_EQ(recordJsonLine(study, recordFromJson(study, parseJson(line))), line);
+        EXPECT_EQ(recordJsonLine(study, recordFromJsonLine(study, line)), line);
         return;
     }
     GTEST_SKIP() << "no invalid geometry among these candidates";
 }
 
 TEST(JsonReader, ParsesWhatTheWriterWrites) {
-    const JsonValue v =
+    const JsonDocument doc =
         parseJson(R"({"a": [1, -2.5e-3, 1.7976931348623157e308], "s": "x\"\\\n\u00e9", "t": true, "n": null})");
+    const JsonValue& v = doc.root();
     EXPECT_EQ(v.at("a").asNumbers(), (std::vector<double>{1, -2.5e-3, 1.7976931348623157e308}));
     EXPECT_EQ(v.at("s").asString(), "x\"\\\n\xC3\xA9");
     EXPECT_TRUE(v.at("t").asBool());
@@ -467,6 +471,44 @@ TEST(JsonReader, ParsesWhatTheWriterWrites) {
     EXPECT_THROW(parseJson("{} x"), JsonError);
     EXPECT_THROW(v.at("missing"), JsonError);
     EXPECT_THROW(v.at("s").asNumber(), JsonError);
+}
+
+// The document is flat (each container's elements side by side, filled as each closes):
+// nesting, member keys and empty containers come back as written, and a document parsed
+// again holds the new text alone.
+TEST(JsonReader, NestedContainersAndReuse) {
+    JsonDocument doc;
+    doc.parse(R"({"p": [[1, 2], [], [3, [4, {"k": "v", "e": {}}]]], "q": {"r": [5], "s": "t"}, "u": 6})");
+    const JsonValue& v = doc.root();
+    const JsonValue::Elements members = v.members();
+    ASSERT_EQ(members.size(), 3u);
+    EXPECT_EQ(members[0].key(), "p");
+    EXPECT_EQ(members[1].key(), "q");
+    EXPECT_EQ(members[2].key(), "u");
+    const JsonValue::Elements p = v.at("p").asArray();
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_EQ(p[0].asNumbers(), (std::vector<double>{1, 2}));
+    EXPECT_TRUE(p[1].asArray().empty());
+    EXPECT_EQ(p[2].asArray()[0].asNumber(), 3);
+    const JsonValue& inner = p[2].asArray()[1].asArray()[1];
+    EXPECT_EQ(inner.at("k").asStringView(), "v");
+    EXPECT_TRUE(inner.at("e").members().empty());
+    EXPECT_EQ(v.at("q").at("r").asNumbers(), (std::vector<double>{5}));
+    EXPECT_EQ(v.at("q").at("s").asString(), "t");
+    EXPECT_EQ(v.at("u").asInt(), 6);
+    EXPECT_THROW(v.at("p").members(), JsonError);
+
+    doc.parse(R"(["w", {"p": 7}])");
+    const JsonValue::Elements a = doc.root().asArray();
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].asStringView(), "w");
+    EXPECT_EQ(a[1].members().size(), 1u);
+    EXPECT_EQ(a[1].at("p").asNumber(), 7);
+    EXPECT_THROW(doc.parse("[1, "), JsonError);
+    EXPECT_THROW(doc.root(), JsonError);  // a failed parse leaves the document empty
+    EXPECT_THROW(doc.parse(std::string(65, '[') + std::string(65, ']')), JsonError);
+    doc.parse(std::string(64, '[') + std::string(64, ']'));
+    EXPECT_EQ(doc.root().asArray().size(), 1u);
 }
 
 }  // namespace

@@ -98,7 +98,8 @@ TEST(StudySummary, ARunWithNothingAcceptedHasNoAverages) {
     EXPECT_TRUE(std::isnan(s.runs[0].error_deg[0].avg_deg));
     EXPECT_EQ(s.runs[1].candidates, 0);
     // NaN is written as null, so the file is valid JSON.
-    const JsonValue v = parseJson(summaryJson(study, s));
+    const JsonDocument doc = parseJson(summaryJson(study, s));
+    const JsonValue& v = doc.root();
     EXPECT_TRUE(v.at("runs").asArray()[0].at("error_deg").at("strain-free").at("avg").isNull());
 }
 

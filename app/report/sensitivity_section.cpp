@@ -24,7 +24,7 @@ constexpr const char* kFile = "sensitivity.json";
 double numberOrNaN(const JsonValue& v) { return v.isNull() ? kNaN : v.asNumber(); }
 
 stats::Interval intervalOf(const JsonValue& v) {
-    const std::vector<JsonValue>& a = v.asArray();
+    const JsonValue::Elements a = v.asArray();
     if (a.size() != 2) throw JsonError("an interval needs two numbers");
     return {numberOrNaN(a[0]), numberOrNaN(a[1])};
 }
@@ -42,7 +42,8 @@ SensitivityFound parseSensitivityJson(const std::string& text, const std::string
     SensitivityFound f;
     f.path = path;
     try {
-        const JsonValue root = parseJson(text);
+        const JsonDocument doc = parseJson(text);
+        const JsonValue& root = doc.root();
         f.study = root.at("study").asString();
         f.study_file = root.at("study_file").asString();
         f.run = root.at("run").asString();

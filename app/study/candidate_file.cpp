@@ -11,12 +11,11 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "app/study/candidate_record_json.h"
 #include "app/study/json_reader.h"
 
 namespace ankle {
 
-CandidateReader::CandidateReader(const std::string& path, const StudyDescription& study) : path_(path), study_(study) {
+CandidateReader::CandidateReader(const std::string& path, const StudyDescription& study) : path_(path), records_(study) {
     in_.open(path, std::ios::binary);
     if (!in_ && std::filesystem::exists(path))
         throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
@@ -34,7 +33,7 @@ bool CandidateReader::next(StoredRecord& out) {
         return false;
     }
     try {
-        out.record = recordFromJson(study_, parseJson(out.line));
+        out.record = records_.readLine(out.line);
     } catch (const JsonError& e) {
         throw std::runtime_error(path_ + ":" + std::to_string(line_number_) +
                                  ": not a record of this study: " + e.what());
@@ -45,8 +44,10 @@ bool CandidateReader::next(StoredRecord& out) {
 CandidateFileContents readCandidateFile(const std::string& path, const StudyDescription& study) {
     CandidateFileContents out;
     CandidateReader reader(path, study);
+    // The line is read into one buffer and copied at its size (a moved-from one would grow
+    // afresh, a reallocation at a time, for every line).
     StoredRecord stored;
-    while (reader.next(stored)) out.records.push_back(std::move(stored));
+    while (reader.next(stored)) out.records.push_back(StoredRecord{stored.line, std::move(stored.record)});
     out.truncated_tail = reader.truncatedTail();
     return out;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/candidate_record_json.h"
 #include "app/study/study_types.h"
 
 namespace ankle {
@@ -36,7 +37,7 @@ public:
 
 private:
     std::string path_;
-    const StudyDescription& study_;
+    RecordReader records_;
     std::ifstream in_;
     int line_number_ = 0;
     bool truncated_tail_ = false;

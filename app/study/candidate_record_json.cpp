@@ -48,9 +48,21 @@ void writeOptionalString(JsonWriter& w, const char* key, const std::string& s) {
     else w.value(s);
 }
 
+// Every element a number, then the count (so a bad point reads as it did), into `out`.
+template <size_t N>
+void readFixed(const JsonValue& v, double (&out)[N], const char* what) {
+    size_t n = 0;
+    for (const JsonValue& x : v.asArray()) {
+        const double d = x.asNumber();
+        if (n < N) out[n] = d;
+        ++n;
+    }
+    if (n != N) throw JsonError(what);
+}
+
 Eigen::Vector3d readPoint(const JsonValue& v) {
-    const std::vector<double> p = v.asNumbers();
-    if (p.size() != 3) throw JsonError("a point needs 3 coordinates");
+    double p[3];
+    readFixed(v, p, "a point needs 3 coordinates");
     return {p[0], p[1], p[2]};
 }
 
@@ -106,19 +118,6 @@ void writeZone(JsonWriter& w, const ZoneBounds& z, bool free_joint) {
     w.endObject();
 }
 
-ZoneBounds readZone(const JsonValue* v, bool free_joint) {
-    ZoneBounds z;
-    if (!v || v->isNull()) return z;
-    for (const std::string& name : zoneCoordinateNames(free_joint)) {
-        const std::vector<double> r = v->at(name).asNumbers();
-        if (r.size() != 2) throw JsonError("a neutral-zone range needs [lo, hi]");
-        z.lo.push_back(r[0]);
-        z.hi.push_back(r[1]);
-        z.exists = z.exists || r[1] > r[0];
-    }
-    return z;
-}
-
 // A rest location as {"theta_deg": ..., "x_mm": ..., ...}; null if it did not solve.
 void writeRest(JsonWriter& w, const std::vector<double>& c, bool free_joint) {
     if (c.empty()) {
@@ -129,13 +128,6 @@ void writeRest(JsonWriter& w, const std::vector<double>& c, bool free_joint) {
     w.beginObject();
     for (size_t k = 0; k < names.size(); ++k) w.field(names[k], c.at(k));
     w.endObject();
-}
-
-std::vector<double> readRest(const JsonValue* v, bool free_joint) {
-    std::vector<double> c;
-    if (!v || v->isNull()) return c;
-    for (const std::string& name : zoneCoordinateNames(free_joint)) c.push_back(v->at(name).asNumber());
-    return c;
 }
 
 std::string optionalString(const JsonValue& v) { return v.isNull() ? std::string() : v.asString(); }
@@ -275,15 +267,55 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
     return w.str();
 }
 
-CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v) {
+RecordReader::RecordReader(const StudyDescription& study)
+    : study_(study),
+      approach_names_(approachNames(study)),
+      zone_names_(zoneCoordinateNames(study.base.joint.type == JointType::Free)),
+      extra_rest_names_(jointTypeSpec(study.base.joint.type).extra_reported) {
+    for (const Ligament& l : study.base.ligaments) {
+        std::vector<RecordedParameter> recorded;
+        for (const ParameterSpec* p : recordedParameters(l)) recorded.push_back({p->name, parameterKey(*p)});
+        parameters_.push_back(std::move(recorded));
+    }
+}
+
+CandidateRecord RecordReader::readLine(std::string_view line) {
+    document_.parse(line);
+    return read(document_.root());
+}
+
+ZoneBounds RecordReader::readZone(const JsonValue* v) const {
+    ZoneBounds z;
+    if (!v || v->isNull()) return z;
+    z.lo.reserve(zone_names_.size());
+    z.hi.reserve(zone_names_.size());
+    for (const std::string& name : zone_names_) {
+        double r[2];
+        readFixed(v->at(name), r, "a neutral-zone range needs [lo, hi]");
+        z.lo.push_back(r[0]);
+        z.hi.push_back(r[1]);
+        z.exists = z.exists || r[1] > r[0];
+    }
+    return z;
+}
+
+std::vector<double> RecordReader::readRest(const JsonValue* v) const {
+    std::vector<double> c;
+    if (!v || v->isNull()) return c;
+    c.reserve(zone_names_.size());
+    for (const std::string& name : zone_names_) c.push_back(v->at(name).asNumber());
+    return c;
+}
+
+CandidateRecord RecordReader::read(const JsonValue& v) const {
+    const StudyDescription& study = study_;
     CandidateRecord r;
     r.run = v.at("run").asInt();
     r.index = v.at("index").asInt();
     if (r.run < 0 || r.run >= static_cast<int>(study.runs.size())) throw JsonError("run out of range");
     const StudyRun& run = study.runs[r.run];
-    if (v.at("run_id").asString() != run.id)
-        throw JsonError("run id '" + v.at("run_id").asString() + "' is not run " + std::to_string(r.run) +
-                        " of the study");
+    if (const std::string_view id = v.at("run_id").asStringView(); id != run.id)
+        throw JsonError("run id '" + std::string(id) + "' is not run " + std::to_string(r.run) + " of the study");
     if (r.index < 0 || r.index >= run.candidates) throw JsonError("candidate index out of range");
     r.accepted = v.at("accepted").asBool();
     // A compact record has the reject fields only when rejected.
@@ -293,29 +325,29 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         if (const JsonValue* f = v.find(key)) *field = optionalString(*f);
 
     r.model = study.base;
-    const std::vector<JsonValue>& ligaments = v.at("ligaments").asArray();
+    const JsonValue::Elements ligaments = v.at("ligaments").asArray();
     checkSize(ligaments.size(), r.model.ligaments.size(), "ligaments");
+    r.slack_mm.reserve(ligaments.size());
     for (size_t i = 0; i < ligaments.size(); ++i) {
         const JsonValue& lv = ligaments[i];
         Ligament& l = r.model.ligaments[i];
-        if (lv.at("name").asString() != l.name)
-            throw JsonError("ligament '" + lv.at("name").asString() + "' is not '" + l.name + "'");
+        if (const std::string_view name = lv.at("name").asStringView(); name != l.name)
+            throw JsonError("ligament '" + std::string(name) + "' is not '" + l.name + "'");
         l.origin.point_mm = readPoint(lv.at("origin_mm"));
         l.insertion.point_mm = readPoint(lv.at("insertion_mm"));
-        for (const ParameterSpec* p : recordedParameters(l))
-            l.parameters.set(p->name, lv.at(parameterKey(*p)).asNumber());
+        for (const RecordedParameter& p : parameters_[i]) l.parameters.set(p.name, lv.at(p.key).asNumber());
         l.slack_kind = SlackKind::Length;
         l.slack_value = lv.at("slack_mm").asNumber();
         r.slack_mm.push_back(l.slack_value);
         if (const JsonValue* t = lv.find("rest_strain_target")) r.rest_strain_target.push_back(t->asNumber());
     }
     if (!r.rest_strain_target.empty()) checkSize(r.rest_strain_target.size(), ligaments.size(), "rest_strain_target");
-    const std::vector<JsonValue>& contacts = v.at("contacts").asArray();
+    const JsonValue::Elements contacts = v.at("contacts").asArray();
     checkSize(contacts.size(), r.model.contacts.size(), "contacts");
     for (size_t i = 0; i < contacts.size(); ++i) {
         ContactPair& c = r.model.contacts[i];
-        if (contacts[i].at("name").asString() != c.name)
-            throw JsonError("contact '" + contacts[i].at("name").asString() + "' is not '" + c.name + "'");
+        if (const std::string_view name = contacts[i].at("name").asStringView(); name != c.name)
+            throw JsonError("contact '" + std::string(name) + "' is not '" + c.name + "'");
         readSphere(contacts[i].at("first"), c.first);
         readSphere(contacts[i].at("second"), c.second);
     }
@@ -324,37 +356,38 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         r.rest_theta_deg = rest.at("theta_deg").asNumber();
         r.rest_x_mm = rest.at("x_mm").asNumber();
         r.rest_y_mm = rest.at("y_mm").asNumber();
-        for (const std::string& name : jointTypeSpec(study.base.joint.type).extra_reported)
-            restCoordinate(r, name) = rest.at(name).asNumber();
+        for (const std::string& name : extra_rest_names_) restCoordinate(r, name) = rest.at(name).asNumber();
     }
-    const bool free_joint = study.base.joint.type == JointType::Free;
-    r.reference_zone = readZone(v.find("neutral_zone"), free_joint);
-    r.rest_length_mm = v.at("rest_length_mm").asNumbers();
-    r.prestrain = v.at("prestrain").asNumbers();
+    r.reference_zone = readZone(v.find("neutral_zone"));
+    v.at("rest_length_mm").asNumbers(r.rest_length_mm);
+    v.at("prestrain").asNumbers(r.prestrain);
     if (const JsonValue& ref = v.at("reference"); !ref.isNull()) {
-        r.reference.dtheta_deg = ref.at("dtheta_deg").asNumbers();
+        ref.at("dtheta_deg").asNumbers(r.reference.dtheta_deg);
         if (const JsonValue* stats = ref.find("stats")) r.reference_stats = readStats(*stats);
     }
-    const std::vector<JsonValue>& approaches = v.at("approaches").asArray();
-    const std::vector<std::string> names = approachNames(study);
+    const JsonValue::Elements approaches = v.at("approaches").asArray();
+    const std::vector<std::string>& names = approach_names_;
     if (approaches.size() > names.size()) throw JsonError("more approaches than the study has");
+    r.approaches.reserve(approaches.size());
+    r.approach_zone.reserve(approaches.size());
     for (size_t k = 0; k < approaches.size(); ++k) {
         const JsonValue& a = approaches[k];
-        if (a.at("name").asString() != names[k])
-            throw JsonError("approach '" + a.at("name").asString() + "' is not '" + names[k] + "'");
+        if (const std::string_view name = a.at("name").asStringView(); name != names[k])
+            throw JsonError("approach '" + std::string(name) + "' is not '" + names[k] + "'");
         // Absent from a compact record: the curve, slack lengths, rest location and stats.
         // A compact record keeps only solved slack lengths: the others stay empty, in place.
         if (const JsonValue* slack = a.find("slack_mm")) {
-            r.approach_slack_mm.resize(k);
-            r.approach_slack_mm.push_back(slack->asNumbers());
+            r.approach_slack_mm.resize(k + 1);
+            slack->asNumbers(r.approach_slack_mm[k]);
         }
-        const JsonValue* curve = a.find("dtheta_deg");
-        r.approaches.push_back(Curve{curve ? curve->asNumbers() : std::vector<double>{}});
+        r.approaches.emplace_back();
+        if (const JsonValue* curve = a.find("dtheta_deg")) curve->asNumbers(r.approaches.back().dtheta_deg);
         if (const JsonValue& e = a.at("error_deg"); !e.isNull()) r.error_deg.push_back(e.asNumber());
-        if (const JsonValue* rest = a.find("rest")) r.approach_rest.push_back(readRest(rest, free_joint));
-        r.approach_zone.push_back(readZone(a.find("neutral_zone"), free_joint));
+        if (const JsonValue* rest = a.find("rest")) r.approach_rest.push_back(readRest(rest));
+        r.approach_zone.push_back(readZone(a.find("neutral_zone")));
         if (const JsonValue* e = a.find("error_range_deg"); e && !e->isNull()) {
-            r.error_range_deg.push_back(e->asNumbers());
+            r.error_range_deg.emplace_back();
+            e->asNumbers(r.error_range_deg.back());
             if (r.error_range_deg.back().size() != 2) throw JsonError("error_range_deg needs [min, max]");
         }
         if (const JsonValue* stats = a.find("stats")) r.approach_stats.push_back(readStats(*stats));
@@ -370,6 +403,14 @@ CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& v
         throw JsonError("a rejected record needs reject_reason and failed_variant");
     }
     return r;
+}
+
+CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& value) {
+    return RecordReader(study).read(value);
+}
+
+CandidateRecord recordFromJsonLine(const StudyDescription& study, std::string_view line) {
+    return RecordReader(study).readLine(line);
 }
 
 }  // namespace ankle

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "app/study/json_reader.h"
 #include "app/study/study_types.h"
@@ -32,5 +34,32 @@ std::string recordJsonLine(const StudyDescription& study, const CandidateRecord&
 // or solver statistics; a neutral zone only where one exists). Throws JsonError if the value
 // is not a record of this study (another run, other ligaments or contacts).
 CandidateRecord recordFromJson(const StudyDescription& study, const JsonValue& value);
+// The record one line of candidates.jsonl describes (recordFromJson's rules).
+CandidateRecord recordFromJsonLine(const StudyDescription& study, std::string_view line);
+
+// Reads the records of one study line after line, as recordFromJson does: what every record
+// of the study shares (the parameters' keys, the approaches' and coordinates' names) worked
+// out once, and one JSON document's storage reused for every line.
+class RecordReader {
+public:
+    explicit RecordReader(const StudyDescription& study);  // `study` must outlive the reader
+    CandidateRecord read(const JsonValue& value) const;
+    CandidateRecord readLine(std::string_view line);
+
+private:
+    struct RecordedParameter {
+        std::string name;  // in the law's ParameterValues
+        std::string key;   // in the record: with its unit ("A_N")
+    };
+    ZoneBounds readZone(const JsonValue* v) const;
+    std::vector<double> readRest(const JsonValue* v) const;
+
+    const StudyDescription& study_;
+    std::vector<std::string> approach_names_;
+    std::vector<std::string> zone_names_;        // zoneCoordinateNames() of the study's joint
+    std::vector<std::string> extra_rest_names_;  // the rest coordinates beyond theta, x and y
+    std::vector<std::vector<RecordedParameter>> parameters_;  // per base-model ligament
+    JsonDocument document_;
+};
 
 }  // namespace ankle

@@ -35,77 +35,111 @@ long long JsonValue::asInt64() const {
     return static_cast<long long>(v);
 }
 
-const std::string& JsonValue::asString() const {
+std::string JsonValue::asString() const { return std::string(asStringView()); }
+
+std::string_view JsonValue::asStringView() const {
     if (type_ != Type::String) typeError("a string");
-    return string_;
+    return {text_ + offset_, size_};
 }
 
-const std::vector<JsonValue>& JsonValue::asArray() const {
+JsonValue::Elements JsonValue::asArray() const {
     if (type_ != Type::Array) typeError("an array");
-    return array_;
+    return {values_ + offset_, size_};
 }
 
 std::vector<double> JsonValue::asNumbers() const {
     std::vector<double> out;
-    for (const JsonValue& v : asArray()) out.push_back(v.asNumber());
+    asNumbers(out);
     return out;
 }
 
-const std::vector<std::pair<std::string, JsonValue>>& JsonValue::members() const {
-    if (type_ != Type::Object) typeError("an object");
-    return object_;
+void JsonValue::asNumbers(std::vector<double>& out) const {
+    const Elements a = asArray();
+    out.clear();
+    out.reserve(a.size());
+    for (const JsonValue& v : a) out.push_back(v.asNumber());
 }
 
-const JsonValue* JsonValue::find(const std::string& key) const {
-    for (const auto& [k, v] : members())
-        if (k == key) return &v;
+JsonValue::Elements JsonValue::members() const {
+    if (type_ != Type::Object) typeError("an object");
+    return {values_ + offset_, size_};
+}
+
+std::string_view JsonValue::key() const { return {text_ + key_offset_, key_size_}; }
+
+const JsonValue* JsonValue::find(std::string_view key) const {
+    for (const JsonValue& v : members())
+        if (v.key() == key) return &v;
     return nullptr;
 }
 
-const JsonValue& JsonValue::at(const std::string& key) const {
+const JsonValue& JsonValue::at(std::string_view key) const {
     const JsonValue* v = find(key);
-    if (!v) throw JsonError("missing member '" + key + "'");
+    if (!v) throw JsonError("missing member '" + std::string(key) + "'");
     return *v;
 }
 
-// Builds the JsonValue tree from nlohmann-json's SAX events: the maintained library does the
+// Builds the document from nlohmann-json's SAX events: the maintained library does the
 // tokenizing, unescaping and number conversion (strtod: correctly rounded, so a number
 // written shortest-round-trip reads back to the same double) and reports the errors.
-class JsonParser : public nlohmann::json_sax<nlohmann::json> {
+// A container's elements are held on a stack until it closes, then copied side by side
+// into the document.
+class JsonParser {
 public:
-    JsonValue document(std::string_view text) {
-        const bool ok = nlohmann::json::sax_parse(text.begin(), text.end(), this, nlohmann::json::input_format_t::json,
-                                                  /*strict=*/true, /*ignore_comments=*/false);
-        if (!ok || stack_.size() != 1) throw JsonError(error_.empty() ? "incomplete JSON" : error_);
-        return std::move(stack_.front());
+    using json = nlohmann::json;
+    using number_integer_t = json::number_integer_t;
+    using number_unsigned_t = json::number_unsigned_t;
+    using number_float_t = json::number_float_t;
+    using string_t = json::string_t;
+    using binary_t = json::binary_t;
+
+    explicit JsonParser(JsonDocument& doc) : doc_(doc) {}
+
+    void parse(std::string_view text) {
+        doc_.values_.clear();
+        doc_.text_.clear();
+        doc_.pending_.clear();
+        doc_.open_.clear();
+        const bool ok = json::sax_parse(text.begin(), text.end(), this, json::input_format_t::json,
+                                        /*strict=*/true, /*ignore_comments=*/false);
+        if (!ok || doc_.pending_.size() != 1 || !doc_.open_.empty()) {
+            doc_.values_.clear();
+            doc_.text_.clear();
+            throw JsonError(error_.empty() ? "incomplete JSON" : error_);
+        }
+        doc_.values_.push_back(doc_.pending_.front());
+        // Only now do the buffers stay where they are.
+        const JsonValue* values = doc_.values_.data();
+        const char* text_bytes = doc_.text_.data();
+        for (JsonValue& v : doc_.values_) {
+            v.values_ = values;
+            v.text_ = text_bytes;
+        }
     }
 
-    bool null() override { return add(JsonValue()); }
-    bool boolean(bool v) override {
+    bool null() { return add(JsonValue()); }
+    bool boolean(bool v) {
         JsonValue j;
         j.type_ = JsonValue::Type::Bool;
         j.bool_ = v;
-        return add(std::move(j));
+        return add(j);
     }
-    bool number_integer(number_integer_t v) override { return number(static_cast<double>(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v)); }
-    bool number_float(number_float_t v, const string_t&) override { return number(v); }
-    bool string(string_t& v) override {
+    bool number_integer(number_integer_t v) { return number(static_cast<double>(v)); }
+    bool number_unsigned(number_unsigned_t v) { return number(static_cast<double>(v)); }
+    bool number_float(number_float_t v, const string_t&) { return number(v); }
+    bool string(string_t& v) {
         JsonValue j;
         j.type_ = JsonValue::Type::String;
-        j.string_ = std::move(v);
-        return add(std::move(j));
+        if (!keep(v, j.offset_, j.size_)) return false;
+        return add(j);
     }
-    bool binary(binary_t&) override { return fail("binary values are not JSON text"); }
-    bool start_object(std::size_t) override { return open(JsonValue::Type::Object); }
-    bool key(string_t& k) override {
-        keys_.push_back(std::move(k));
-        return true;
-    }
-    bool end_object() override { return close(); }
-    bool start_array(std::size_t) override { return open(JsonValue::Type::Array); }
-    bool end_array() override { return close(); }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+    bool binary(binary_t&) { return fail("binary values are not JSON text"); }
+    bool start_object(std::size_t) { return open(JsonValue::Type::Object); }
+    bool key(string_t& k) { return keep(k, key_offset_, key_size_); }
+    bool end_object() { return close(); }
+    bool start_array(std::size_t) { return open(JsonValue::Type::Array); }
+    bool end_array() { return close(); }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
         const std::string what = e.what();
         const std::size_t colon = what.find(": ", what.find("parse error"));
@@ -116,6 +150,7 @@ public:
 
 private:
     static constexpr std::size_t kMaxDepth = 64;
+    static constexpr std::size_t kMaxSize = UINT32_MAX;
 
     bool fail(const std::string& what) {
         error_ = what;
@@ -126,45 +161,68 @@ private:
         JsonValue j;
         j.type_ = JsonValue::Type::Number;
         j.number_ = v;
-        return add(std::move(j));
+        return add(j);
     }
-    // A finished value goes into the open container (or is the document).
-    bool add(JsonValue&& v) {
-        if (open_.empty()) {
-            stack_.push_back(std::move(v));
-            return true;
+    // Appends a key's or string's bytes to the document's text.
+    bool keep(const string_t& s, std::uint32_t& offset, std::uint32_t& size) {
+        std::vector<char>& text = doc_.text_;
+        if (s.size() > kMaxSize - text.size()) return fail("a text over 4 GB");
+        offset = static_cast<std::uint32_t>(text.size());
+        size = static_cast<std::uint32_t>(s.size());
+        text.insert(text.end(), s.begin(), s.end());
+        return true;
+    }
+    // A value begun: an element of the open container (a member with the pending key in an
+    // object), or the document.
+    bool add(JsonValue v) {
+        std::vector<JsonValue>& pending = doc_.pending_;
+        if (!doc_.open_.empty() && pending[doc_.open_.back() - 1].type_ == JsonValue::Type::Object) {
+            v.key_offset_ = key_offset_;
+            v.key_size_ = key_size_;
         }
-        JsonValue& parent = stack_[open_.back()];
-        if (parent.type_ == JsonValue::Type::Array) {
-            parent.array_.push_back(std::move(v));
-        } else {
-            parent.object_.emplace_back(std::move(keys_.back()), std::move(v));
-            keys_.pop_back();
-        }
+        pending.push_back(v);
         return true;
     }
     bool open(JsonValue::Type type) {
-        if (open_.size() >= kMaxDepth) return fail("nesting deeper than 64 levels");
+        if (doc_.open_.size() >= kMaxDepth) return fail("nesting deeper than 64 levels");
         JsonValue j;
         j.type_ = type;
-        if (type == JsonValue::Type::Array) j.array_.reserve(8);  // fewer moves while a curve grows
-        open_.push_back(stack_.size());
-        stack_.push_back(std::move(j));
+        if (!add(j)) return false;
+        doc_.open_.push_back(doc_.pending_.size());
         return true;
     }
+    // The open container's elements go side by side into the document's values.
     bool close() {
-        JsonValue v = std::move(stack_.back());
-        stack_.pop_back();
-        open_.pop_back();
-        return add(std::move(v));
+        std::vector<JsonValue>& pending = doc_.pending_;
+        std::vector<JsonValue>& values = doc_.values_;
+        const std::size_t first = doc_.open_.back();
+        doc_.open_.pop_back();
+        const std::size_t n = pending.size() - first;
+        if (n > kMaxSize - values.size()) return fail("over 4 G values");
+        JsonValue& container = pending[first - 1];
+        container.offset_ = static_cast<std::uint32_t>(values.size());
+        container.size_ = static_cast<std::uint32_t>(n);
+        values.insert(values.end(), pending.begin() + static_cast<std::ptrdiff_t>(first), pending.end());
+        pending.resize(first);
+        return true;
     }
 
-    std::vector<JsonValue> stack_;   // the containers being filled, innermost last
-    std::vector<std::size_t> open_;  // their positions in stack_
-    std::vector<std::string> keys_;  // the key of each open object's pending member
+    JsonDocument& doc_;
+    std::uint32_t key_offset_ = 0, key_size_ = 0;  // the pending member's key
     std::string error_;
 };
 
-JsonValue parseJson(std::string_view text) { return JsonParser().document(text); }
+void JsonDocument::parse(std::string_view text) { JsonParser(*this).parse(text); }
+
+const JsonValue& JsonDocument::root() const& {
+    if (values_.empty()) throw JsonError("an empty document");
+    return values_.back();
+}
+
+JsonDocument parseJson(std::string_view text) {
+    JsonDocument doc;
+    doc.parse(text);
+    return doc;
+}
 
 }  // namespace ankle

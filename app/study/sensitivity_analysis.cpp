@@ -135,7 +135,8 @@ std::string sampleJsonLine(const SampleOutputs& s) {
 }
 
 SampleOutputs parseSampleLine(const std::string& line) {
-    const JsonValue v = parseJson(line);
+    const JsonDocument doc = parseJson(line);
+    const JsonValue& v = doc.root();
     SampleOutputs s;
     s.j = v.at("j").asInt();
     for (const JsonValue& m : v.at("values").asArray()) {

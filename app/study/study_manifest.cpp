@@ -117,7 +117,8 @@ StudyManifest readManifest(const std::string& path) {
         throw std::runtime_error(e.what());
     }
     try {
-        const JsonValue v = parseJson(text);
+        const JsonDocument doc = parseJson(text);
+        const JsonValue& v = doc.root();
         if (v.at("format").asString() != kFormat) throw JsonError("not a study manifest");
         const int version = v.at("version").asInt();
         if (version < 1 || version > kVersion)
