@@ -15,7 +15,8 @@
 
 namespace ankle {
 
-CandidateReader::CandidateReader(const std::string& path, const StudyDescription& study) : path_(path), records_(study) {
+CandidateReader::CandidateReader(const std::string& path, const StudyDescription& study)
+    : path_(path), records_(study) {
     in_.open(path, std::ios::binary);
     if (!in_ && std::filesystem::exists(path))
         throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));

@@ -56,8 +56,8 @@ private:
 
     const StudyDescription& study_;
     std::vector<std::string> approach_names_;
-    std::vector<std::string> zone_names_;        // zoneCoordinateNames() of the study's joint
-    std::vector<std::string> extra_rest_names_;  // the rest coordinates beyond theta, x and y
+    std::vector<std::string> zone_names_;                     // zoneCoordinateNames() of the study's joint
+    std::vector<std::string> extra_rest_names_;               // the rest coordinates beyond theta, x and y
     std::vector<std::vector<RecordedParameter>> parameters_;  // per base-model ligament
     JsonDocument document_;
 };

@@ -50,7 +50,7 @@ public:
     std::string asString() const;
     std::string_view asStringView() const;  // valid as long as the value
     Elements asArray() const;
-    std::vector<double> asNumbers() const;  // an array of numbers
+    std::vector<double> asNumbers() const;           // an array of numbers
     void asNumbers(std::vector<double>& out) const;  // the same, into `out` (its storage reused)
 
     // Object members: `find` returns nullptr if absent, `at` throws JsonError.

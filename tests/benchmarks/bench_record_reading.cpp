@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -39,8 +41,8 @@ const std::vector<std::string>& lines() {
 class RecordFile {
 public:
     explicit RecordFile(std::size_t n) {
-        path_ = (std::filesystem::temp_directory_path() / ("ankle-bench-records-" + std::to_string(::getpid()) + "-" +
-                                                           std::to_string(n) + ".jsonl"))
+        path_ = (std::filesystem::temp_directory_path() /
+                 ("ankle-bench-records-" + std::to_string(::getpid()) + "-" + std::to_string(n) + ".jsonl"))
                     .string();
         std::FILE* f = std::fopen(path_.c_str(), "wb");
         for (std::size_t i = 0; i < n; ++i) {
@@ -77,6 +79,31 @@ void BM_StreamCandidates(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_StreamCandidates)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The floor of reading with nlohmann-json: its tokenizing and number conversion alone
+// (json::accept, which builds nothing), over the same lines held in memory.
+void BM_NlohmannAcceptOnly(benchmark::State& state) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    for (auto _ : state) {
+        std::size_t valid = 0;
+        for (std::size_t i = 0; i < n; ++i) valid += nlohmann::json::accept(lines()[i % lines().size()]);
+        benchmark::DoNotOptimize(valid);
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_NlohmannAcceptOnly)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Parsing alone into the reused document, over the same lines held in memory.
+void BM_ParseIntoDocument(benchmark::State& state) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    ankle::JsonDocument doc;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) doc.parse(lines()[i % lines().size()]);
+        benchmark::DoNotOptimize(doc.root().type());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ParseIntoDocument)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
