@@ -8,7 +8,9 @@
 // eigenvalues say (they are zero, or roundoff, or one-sided limits at a kink). That is
 // the complementarity condition of the strain-free rest — every element's force is zero
 // and it is inside its limit — checked directly, in place of an Ipopt minimisation
-// confirming it. Everything else goes through StaticsSolver::solve as before.
+// confirming it. Where Newton stalls at no load, the neutral zone's phase I is tried from
+// where it stopped: a zone it finds gives the rest by the rest rule, again without a
+// minimising path. Everything else goes through StaticsSolver::solve as before.
 #pragma once
 
 #include "model/neutral_zone.h"

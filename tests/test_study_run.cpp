@@ -521,7 +521,8 @@ namespace {
 // zone, whichever solver path reached the zone. (Default study, run 2, candidate 173,
 // approach random #1: Newton from the reference pose stalls; a damped step on the normal
 // equations meets the tolerance at a root on the zone's edge, 2° from the rule's pose,
-// which is why that step is not taken without a load.)
+// which is why that step is not taken without a load; the zone's phase I from where
+// Newton stopped finds the zone, where Ipopt used to.)
 TEST(StudyCandidate, ARestInANeutralZoneIsTheRestRulesPose) {
     const StudyDescription study = readDefaultStudy();
     CandidateEvaluator evaluator(study);
@@ -533,6 +534,9 @@ TEST(StudyCandidate, ARestInANeutralZoneIsTheRestRulesPose) {
     EXPECT_NEAR(zone.lo[0], 0.74316, 1e-4);
     EXPECT_NEAR(zone.hi[0], 3.15626, 1e-4);
     EXPECT_NEAR(r.approach_rest[3][0], 0.74316, 1e-4);
+    // Found by the zone's own phase I where Newton stalled, not by a minimising path.
+    EXPECT_EQ(r.approach_stats.at(3).ipopt, 0);
+    EXPECT_EQ(r.approach_stats.at(3).assembler, 0);
 }
 
 }  // namespace
