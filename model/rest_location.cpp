@@ -32,9 +32,8 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
         if (!unloaded && !out.equilibrium.solved) {
             // Where Newton stalls at no load, the no-load equilibria often form a zone:
             // its phase I from where Newton stopped finds one, and the rest rule gives
-            // its rest, without the minimising paths (Ipopt took 73 rests of the default
-            // study this way, 0.55 s inside its lock; now 9). Where phase I finds no
-            // interior, the paths below go on as before.
+            // its rest, without the minimising paths (Ipopt, serialised by its lock).
+            // Where phase I finds no interior, the paths below go on as before.
             NeutralZone zone = neutralZone(solver.loads(), out.equilibrium.pose, start);
             if (zone.exists && zone.bounded) {
                 const int iterations = out.equilibrium.iterations;

@@ -261,8 +261,7 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
     // Newton from the reference pose; where it does not get there, a search: Levenberg–
     // Marquardt from where Newton stopped and from the best of a grid of starts, keeping
     // the root nearest the reference pose. Under ±1.5 mm of geometry perturbation rests
-    // 10–60° off the reference pose are common, and Newton alone reached none of the 36
-    // that a grid search found in 50 candidates of the rest-strain study's run 3.
+    // 10–60° off the reference pose are common, and Newton from it stalls short of most.
     Iterate best = newtonFrom(G, Pose{}, solver.max_newton_iterations, solver.tolerance);
     out.iterations = best.steps;
     if (!best.solved) {
