@@ -153,14 +153,13 @@ struct Iterate {
     int steps = 0;
 };
 
-// Newton on G from `start`, bounded steps with a backtracking line search on |G|².
-Iterate newtonFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance) {
-    const GeneralizedLoads& loads = G.loads();
+// Iterates from `start` until |G| < tolerance, `max_steps` steps, or `step` (which moves
+// `it` and says whether it could) finds no step.
+template <class Step>
+Iterate iterateFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance, Step&& step) {
     Iterate it;
     it.q = start;
     G.at(it.q, it.g, &it.J);
-    GenVector gp;
-    GenMatrix Jp;
     for (;; ++it.steps) {
         if (!it.g.allFinite()) break;
         if (GeneralizedLoads::residualNorm(it.g) < tolerance) {
@@ -171,24 +170,36 @@ Iterate newtonFrom(RestStrainResidual& G, const Pose& start, int max_steps, doub
             it.out_of_steps = true;
             break;
         }
-        GenVector du = -it.J.fullPivLu().solve(it.g);
-        du *= stepScale(loads.motionMap(), du);
-        bool accepted = false;
-        for (double t = 1; t > 1e-6 && du.allFinite(); t *= 0.5) {
-            const Pose p = loads.displaced(it.q, t * du);
-            if (!withinRestRange(p)) continue;
-            G.at(p, gp, &Jp);  // with the Jacobian: the full step is nearly always taken
-            if (gp.allFinite() && gp.squaredNorm() < (1 - 1e-4 * t) * it.g.squaredNorm()) {
-                it.q = p;
-                it.g = gp;
-                it.J = Jp;
-                accepted = true;
-                break;
-            }
-        }
-        if (!accepted) break;
+        if (!step(it)) break;
     }
     return it;
+}
+
+// Moves `it` to `p` if p is within the rest range and |G(p)|² < below (with G's Jacobian
+// there: the step is nearly always taken).
+bool moveIfBelow(RestStrainResidual& G, Iterate& it, const Pose& p, double below) {
+    if (!withinRestRange(p)) return false;
+    GenVector g;
+    GenMatrix J;
+    G.at(p, g, &J);
+    if (!g.allFinite() || !(g.squaredNorm() < below)) return false;
+    it.q = p;
+    it.g = g;
+    it.J = J;
+    return true;
+}
+
+// Newton on G from `start`, bounded steps with a backtracking line search on |G|².
+Iterate newtonFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance) {
+    const GeneralizedLoads& loads = G.loads();
+    return iterateFrom(G, start, max_steps, tolerance, [&](Iterate& it) {
+        GenVector du = -it.J.fullPivLu().solve(it.g);
+        du *= stepScale(loads.motionMap(), du);
+        const double g2 = it.g.squaredNorm();
+        for (double t = 1; t > 1e-6 && du.allFinite(); t *= 0.5)
+            if (moveIfBelow(G, it, loads.displaced(it.q, t * du), (1 - 1e-4 * t) * g2)) return true;
+        return false;
+    });
 }
 
 // Levenberg–Marquardt on G from `start`: (JᵀJ + λ·diag(JᵀJ)) du = −JᵀG, bounded steps,
@@ -196,45 +207,24 @@ Iterate newtonFrom(RestStrainResidual& G, const Pose& start, int max_steps, doub
 // or a local minimum of |G|² between the start and the root).
 Iterate levenbergFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance) {
     const GeneralizedLoads& loads = G.loads();
-    Iterate it;
-    it.q = start;
-    G.at(it.q, it.g, &it.J);
-    GenVector gp;
-    GenMatrix Jp;
     double lambda = 1e-3;
-    for (;; ++it.steps) {
-        if (!it.g.allFinite()) break;
-        if (GeneralizedLoads::residualNorm(it.g) < tolerance) {
-            it.solved = true;
-            break;
-        }
-        if (it.steps >= max_steps) {
-            it.out_of_steps = true;
-            break;
-        }
+    return iterateFrom(G, start, max_steps, tolerance, [&](Iterate& it) {
         const GenMatrix N = it.J.transpose() * it.J;
         const GenVector rhs = -(it.J.transpose() * it.g);
-        bool accepted = false;
-        for (; lambda < 1e12 && !accepted; lambda *= 10) {
+        const double g2 = it.g.squaredNorm();
+        for (; lambda < 1e12; lambda *= 10) {
             GenMatrix A = N;
             A.diagonal() += lambda * N.diagonal().cwiseMax(1e-12 * N.diagonal().maxCoeff());
             GenVector du = A.ldlt().solve(rhs);
             if (!du.allFinite()) continue;
             du *= stepScale(loads.motionMap(), du);
-            const Pose p = loads.displaced(it.q, du);
-            if (!withinRestRange(p)) continue;
-            G.at(p, gp, &Jp);
-            if (gp.allFinite() && gp.squaredNorm() < it.g.squaredNorm()) {
-                it.q = p;
-                it.g = gp;
-                it.J = Jp;
-                accepted = true;
+            if (moveIfBelow(G, it, loads.displaced(it.q, du), g2)) {
+                lambda = std::max(lambda / 10, 1e-12);
+                return true;
             }
         }
-        if (!accepted) break;
-        lambda = std::max(lambda / 100, 1e-12);  // the loop raised it once past the one that worked
-    }
-    return it;
+        return false;
+    });
 }
 
 // The rest rule's distance from the reference pose: the sum of squared displacements of
