@@ -81,11 +81,10 @@ SCRIPT = textwrap.dedent("""
 """)
 
 
-def test_ctrl_c_stops_cleanly_and_resumes(tmp_path):
-    out = tmp_path / "study"
-    records = out / "candidates.jsonl"
-    models = 400
-    proc = subprocess.Popen([sys.executable, "-c", SCRIPT, str(out), str(models), "0"], stdout=subprocess.PIPE,
+def interrupt_after_first_record(script_and_args, records):
+    """Runs `python -c SCRIPT ARGS...`, sends it SIGINT once `records` holds a record, and
+    returns its stdout after checking that it exited as Ctrl-C does (130)."""
+    proc = subprocess.Popen([sys.executable, "-c", *script_and_args], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env=child_environment())
     deadline = time.monotonic() + 120
     while not (records.exists() and records.stat().st_size > 0):
@@ -95,6 +94,14 @@ def test_ctrl_c_stops_cleanly_and_resumes(tmp_path):
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 130, (stdout, stderr)
+    return stdout
+
+
+def test_ctrl_c_stops_cleanly_and_resumes(tmp_path):
+    out = tmp_path / "study"
+    records = out / "candidates.jsonl"
+    models = 400
+    stdout = interrupt_after_first_record([SCRIPT, str(out), str(models), "0"], records)
     assert stdout.startswith("KeyboardInterrupt: study interrupted:"), stdout
     assert not (out / "summary.json").exists()
     lines = records.read_text().splitlines()
@@ -218,16 +225,7 @@ def test_precision_study_interrupted_and_resumed(precision_study, tmp_path):
     study, fresh = precision_study
     out = tmp_path / "study"
     records = out / "candidates.jsonl"
-    proc = subprocess.Popen([sys.executable, "-c", PRECISION_SCRIPT, str(study), str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=child_environment())
-    deadline = time.monotonic() + 120
-    while not (records.exists() and records.stat().st_size > 0):
-        assert proc.poll() is None, proc.communicate()
-        assert time.monotonic() < deadline
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 130, (stdout, stderr)
+    stdout = interrupt_after_first_record([PRECISION_SCRIPT, str(study), str(out)], records)
     assert stdout.startswith(f"KeyboardInterrupt: study interrupted: {out} holds the records so far; continue with "
                              f"run_study(..., out={str(out)!r}, resume=True)"), stdout
     assert not (out / "summary.json").exists()
