@@ -146,7 +146,6 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
     double mu = 0;        // 0: plain Newton; > 0: damped
     bool normal = false;  // damped on the normal equations, with ν
     double nu = 0;
-    const bool no_load = loads_.forces().externalWrench(M).isZero(0.0);
     for (int it = 0;; ++it) {
         if (!at.Q.allFinite() || !at.K.allFinite()) {
             e.reason = FailureReason::NonFinite;
@@ -209,7 +208,7 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
             // its bits; and only under a load: with none, the rest is the energy's minimum
             // by the rest rule (model/rest_location.h), and a root of Q that the tolerance
             // accepts on the edge of a neutral zone, or in a valley nearly as flat, is not it.
-            if (!accepted && !no_load) normal = true, nu = 1e-3;
+            if (!accepted && !loads_.forces().externalWrench(M).isZero(0.0)) normal = true, nu = 1e-3;
         }
         if (!accepted && normal) {
             // (KᵀK + ν D²) du = KᵀQ; back to Newton once ν is small.
