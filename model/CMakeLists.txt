@@ -6,6 +6,7 @@ add_library(ankle_model
   force_elements.cpp
   ankle_system.cpp
   energy_goal.cpp
+  ipopt_application.cpp
   ipopt_statics.cpp
   statics.cpp
   load_sweep.cpp

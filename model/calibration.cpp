@@ -14,8 +14,8 @@
 
 #include "description/ligament_laws.h"
 #include "model/ankle_system.h"
+#include "model/ipopt_application.h"
 #include "model/ipopt_dense_hessian.h"
-#include "model/ipopt_statics.h"
 #include "model/load_sweep.h"
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
@@ -389,8 +389,8 @@ private:
 };
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication>& calibrationApp() {
-    // One per thread: its set-up registers all of Ipopt's options, which costs more than a fit's iteration.
-    thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    thread_local ThreadIpoptApplication held;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = held.app;
     if (Ipopt::IsNull(app)) {
         app = IpoptApplicationFactory();
         app->Options()->SetIntegerValue("print_level", 0);

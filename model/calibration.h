@@ -20,7 +20,7 @@
 // ligament going slack, the rest leaving its zone) hides other minima. The best point of
 // those tried is returned.
 //
-// Ipopt is called with the shared linear-solver mutex (model/ipopt_statics.h) held,
+// Ipopt is called with the shared linear-solver mutex (model/ipopt_application.h) held,
 // released while the callbacks solve the statics (which may take it themselves): no
 // global state, and a calibration per thread runs in parallel with the others.
 #pragma once

@@ -156,18 +156,12 @@ IpoptLockTimes ipoptLockTimes() {
     return t;
 }
 
-std::mutex& ipoptLinearSolverMutex() {
-    static std::mutex mumps;
-    return mumps;
-}
-
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
                                int max_iterations, double tolerance) {
     IpoptOutcome out;
-    // Setting up an application registers all of Ipopt's options, which costs far more
-    // than a small solve: each thread keeps one.
-    thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    thread_local ThreadIpoptApplication held;
     thread_local bool initialised = false;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = held.app;
     if (!initialised) {
         app = IpoptApplicationFactory();
         app->Options()->SetIntegerValue("print_level", 0);
@@ -184,8 +178,7 @@ IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start,
     Ipopt::SmartPtr<AnchoredEnergyNlp> nlp = new AnchoredEnergyNlp(loads, start, sweep_moment_Nm);
     Ipopt::ApplicationReturnStatus status;
     {
-        // Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state:
-        // two threads inside it at once abort the program. Ipopt is the rare path.
+        // One thread in MUMPS at a time (model/ipopt_application.h). Ipopt is the rare path.
         const auto asked = std::chrono::steady_clock::now();
         const std::lock_guard<std::mutex> lock(ipoptLinearSolverMutex());
         const auto got = std::chrono::steady_clock::now();

@@ -9,10 +9,10 @@
 // tolerance; the caller finishes with Newton steps from the pose it returns.
 #pragma once
 
-#include <mutex>
 #include <string>
 
 #include "model/generalized_loads.h"
+#include "model/ipopt_application.h"
 
 namespace ankle {
 
@@ -21,11 +21,6 @@ struct IpoptOutcome {
     int iterations = 0;
     std::string status;
 };
-
-// Debian's sequential MUMPS, Ipopt's linear solver, keeps Fortran module state: two
-// threads inside it at once abort the program. Every Ipopt solve in the program holds
-// this mutex (model/calibration.cpp releases it while its callbacks solve the statics).
-std::mutex& ipoptLinearSolverMutex();
 
 // Minimises the energy over displacements from `start`.
 IpoptOutcome minimiseWithIpopt(const GeneralizedLoads& loads, const Pose& start, double sweep_moment_Nm,
