@@ -20,6 +20,7 @@ add_library(ankle_app
 # The prestrain study (issue 3): generation, evaluation, records, summary, runner.
 target_sources(ankle_app PRIVATE
   study/study_types.cpp
+  study/single_approach.cpp
   study/candidate_random.cpp
   study/candidate_generator.cpp
   study/error_metric.cpp

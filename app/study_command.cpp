@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/study/allocator_tuning.h"
 #include "app/study/precision_study.h"
+#include "app/study/single_approach.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_merge.h"
 #include "app/study/study_runner.h"
@@ -29,18 +30,6 @@ struct StudyArgs {
     double precision_deg = 0;  // > 0: sample to this precision (--precision)
     int max_models = kPrecisionDefaultMax;
 };
-
-// A study with one approach has nothing to compare: its outputs are written complete (the
-// summary without comparisons), and then it is refused as bad input (issue 10), at the
-// approach's line. Empty when the study has two or more.
-std::string singleApproachMessage(const StudyDescription& study, const std::string& out) {
-    const std::vector<std::string> names = approachNames(study);
-    if (names.size() >= 2) return {};
-    const int line = study.approaches.empty() ? 0 : study.approaches.front().line;
-    const std::string where = study.source_file + (line > 0 ? ":" + std::to_string(line) : "");
-    return where + ": the study has a single approach" + (names.empty() ? "" : " ('" + names.front() + "')") +
-           ": nothing to compare, so summary.json has no comparisons; the rest was written to " + out;
-}
 
 // The exit code of a study whose outputs were written: 2 (with its one message) for a study
 // with a single approach, else 0.

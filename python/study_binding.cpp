@@ -15,6 +15,7 @@
 #include "app/study/allocator_tuning.h"
 #include "app/study/precision_study.h"
 #include "app/study/sensitivity_analysis.h"
+#include "app/study/single_approach.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"
 #include "description/input_error.h"
@@ -100,6 +101,7 @@ py::dict runPlain(ResolvedStudy& s) {
     d["summarized"] = r.summarized;
     d["wall_s"] = r.wall_s;
     d["interrupted_by"] = r.interrupted_by;
+    d["single_approach"] = r.interrupted_by ? std::string() : singleApproachMessage(s.study, s.options.out_dir);
     return d;
 }
 
@@ -128,6 +130,7 @@ py::dict runToPrecision(ResolvedStudy& s) {
     d["max_models"] = s.target.max_models;
     d["reused"] = run.reused;
     d["interrupted_by"] = run.interrupted_by;
+    d["single_approach"] = run.interrupted_by ? std::string() : singleApproachMessage(s.study, s.options.out_dir);
     return d;
 }
 

@@ -4,6 +4,7 @@ import os
 import signal
 import sys
 import tempfile
+import warnings
 
 from . import _core
 
@@ -62,7 +63,9 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
 
     The GIL is released while it runs. Ctrl-C (SIGINT) stops it after the candidates in
     progress, their records kept, and raises KeyboardInterrupt; SIGTERM raises SystemExit.
-    Bad input raises InputError.
+    Bad input raises InputError. A study with a single approach has nothing to compare: it
+    is run and written complete (no comparisons in its summary), and a UserWarning says so
+    with the command's message, where `ankle study` exits with 2.
 
     With `precision` (deg), as `ankle study --precision`: each run grows in batches until
     every approach's mean-error interval has that half-width and the best approach is
@@ -82,6 +85,7 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
                           None if precision is None else float(precision),
                           None if max_models is None else int(max_models))
     stopped_by = run.pop("interrupted_by")
+    single_approach = run.pop("single_approach")
     if stopped_by:
         if "precision" in run:
             done = f"{out} holds the records so far"
@@ -92,6 +96,9 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
             raise KeyboardInterrupt(message)
         print(message, file=sys.stderr)
         raise SystemExit(128 + stopped_by)  # the command's exit status
+    if single_approach:
+        # The command writes everything and then exits 2; here the Study is still returned.
+        warnings.warn(single_approach, UserWarning, stacklevel=2)
     return Study(out, run)
 
 

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import textwrap
 import time
+import warnings
 
 import pytest
 
@@ -52,6 +53,31 @@ def test_study_file_and_bad_input(source_dir, tmp_path):
     with pytest.raises(ap.InputError, match=r"study_m_negative\.xml:\d+: "):
         ap.run_study(bad, out=tmp_path / "bad", progress=False)
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_single_approach_is_run_and_warned_of(planar_xml, tmp_path):
+    # As `ankle study`: everything written, no comparisons, and the command's message (which
+    # exits 2 there) as a warning here.
+    study_xml = tmp_path / "one_approach.xml"
+    study_xml.write_text(textwrap.dedent(f"""\
+        <?xml version="1.0"?>
+        <ankle_study name="one approach" version="1">
+          <base_model file="{planar_xml}"/>
+          <approaches>
+            <approach name="strain-free" slack_factor="1"/>
+          </approaches>
+          <runs>
+            <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="4" seed="7"/>
+          </runs>
+        </ankle_study>
+        """))
+    with pytest.warns(UserWarning, match=r"one_approach\.xml:5: the study has a single approach \('strain-free'\): "
+                      r"nothing to compare"):
+        study = ap.run_study(study_xml, out=tmp_path / "s", threads=1, progress=False)
+    assert study.run["summarized"] and study.summary["runs"][0]["comparisons"] == []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # two approaches: no warning
+        ap.run_study(models=1, out=tmp_path / "two", threads=1, progress=False)
 
 
 def test_default_output_directory():
