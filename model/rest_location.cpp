@@ -23,17 +23,18 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
     const bool free_joint = !forces.planar();
     RestLocation out;
     const bool load_free = loadFree(forces, 0.0);
+    const int max_newton = solver.settings().max_newton_iterations;
     bool unloaded = false;
+    bool found = false;  // out.equilibrium is the rest's, found without the minimising paths
     if (load_free) {
         // Newton alone finds a no-load pose when there is one nearby; no other path is
         // needed to confirm it.
-        out.equilibrium = solver.newton(start, 0.0, solver.settings().max_newton_iterations);
+        out.equilibrium = solver.newton(start, 0.0, max_newton);
         unloaded = out.equilibrium.solved && unloadedPose(forces, out.equilibrium.pose, tolerance);
         if (!unloaded && !out.equilibrium.solved) {
             // Where Newton stalls at no load, the no-load equilibria often form a zone:
             // its phase I from where Newton stopped finds one, and the rest rule gives
             // its rest, without the minimising paths (Ipopt, serialised by its lock).
-            // Where phase I finds no interior, the paths below go on as before.
             NeutralZone zone = neutralZone(solver.loads(), out.equilibrium.pose, start);
             if (zone.exists && zone.bounded) {
                 const int iterations = out.equilibrium.iterations;
@@ -43,9 +44,26 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
                 out.equilibrium.iterations = iterations;
                 return out;
             }
+            // No interior: the no-load equilibrium is unique, a loaded rest or a zone of
+            // zero width (each element at its limit). Newton allowed Levenberg–Marquardt
+            // steps on the normal equations, from where it stopped, reaches it; taken where
+            // it is stable and well conditioned, or where nothing is loaded (the energy's
+            // global minimum), which the minimising paths would only confirm.
+            Equilibrium e =
+                solver.newton(out.equilibrium.pose, 0.0, max_newton, StaticsSolver::NormalEquations::AlsoWithNoLoad);
+            solver.finish(e, 0.0);
+            e.iterations += out.equilibrium.iterations;
+            const bool stable = e.solved && e.well_conditioned;
+            const bool at_zero =
+                (e.solved || e.reason == FailureReason::Unstable) && unloadedPose(forces, e.pose, tolerance);
+            if (stable || at_zero) {
+                out.equilibrium = std::move(e);
+                unloaded = at_zero;
+                found = true;
+            }
         }
     }
-    if (!unloaded) {
+    if (!unloaded && !found) {
         out.equilibrium = solver.solve(start, 0.0);
         const Equilibrium& e = out.equilibrium;
         // An unloaded pose that the solver called unstable (roundoff of a zero stiffness) is neutral.

@@ -10,7 +10,10 @@
 // and it is inside its limit — checked directly, in place of an Ipopt minimisation
 // confirming it. Where Newton stalls at no load, the neutral zone's phase I is tried from
 // where it stopped: a zone it finds gives the rest by the rest rule, again without a
-// minimising path. Everything else goes through StaticsSolver::solve as before.
+// minimising path. Where it finds none, the rest is unique, and Newton allowed
+// Levenberg–Marquardt steps on the normal equations goes on from there: a stable, well
+// conditioned root, or an unloaded pose, is the rest. Everything else goes through
+// StaticsSolver::solve as before.
 #pragma once
 
 #include "model/neutral_zone.h"

@@ -137,7 +137,8 @@ void StaticsSolver::stateAt(const Pose& pose, double M, GeneralizedState& out) c
     keep(1, pose, M, out);
 }
 
-Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iterations) const {
+Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iterations,
+                                  NormalEquations normal_equations) const {
     Equilibrium e;
     e.path = SolverPath::Newton;
     GeneralizedState at, trial_at;
@@ -205,10 +206,13 @@ Equilibrium StaticsSolver::newton(const Pose& start, double M, int max_iteration
             // for any μ (the free joint's first step off a strain-free rest). Then
             // Levenberg–Marquardt on the normal equations, which descends for ν large
             // enough. Only where the step above found none, so every point it solves keeps
-            // its bits; and only under a load: with none, the rest is the energy's minimum
-            // by the rest rule (model/rest_location.h), and a root of Q that the tolerance
-            // accepts on the edge of a neutral zone, or in a valley nearly as flat, is not it.
-            if (!accepted && !loads_.forces().externalWrench(M).isZero(0.0)) normal = true, nu = 1e-3;
+            // its bits; and only under a load unless told: with none, the rest is the
+            // energy's minimum by the rest rule (model/rest_location.h), and a root of Q
+            // that the tolerance accepts on the edge of a neutral zone, or in a valley
+            // nearly as flat, is not it.
+            if (!accepted &&
+                (normal_equations == NormalEquations::AlsoWithNoLoad || !loads_.forces().externalWrench(M).isZero(0.0)))
+                normal = true, nu = 1e-3;
         }
         if (!accepted && normal) {
             // (KᵀK + ν D²) du = KᵀQ; back to Newton once ν is small.

@@ -63,8 +63,14 @@ public:
     // AnkleSystem::setPose(e.pose) realizes the solution.
     Equilibrium solve(const Pose& start, double sweep_moment_Nm);
 
+    // Where newton() may step by Levenberg–Marquardt on the normal equations: under a load
+    // only (see newton() in statics.cpp for why not with none), or also with no load, for
+    // a no-load equilibrium known to be unique (model/rest_location.cpp).
+    enum class NormalEquations { UnderALoad, AlsoWithNoLoad };
+
     // The single paths, each finished by Newton steps, usable alone.
-    Equilibrium newton(const Pose& start, double sweep_moment_Nm, int max_iterations) const;
+    Equilibrium newton(const Pose& start, double sweep_moment_Nm, int max_iterations,
+                       NormalEquations normal_equations = NormalEquations::UnderALoad) const;
     Equilibrium assembler(const Pose& start, double sweep_moment_Nm);
     Equilibrium ipopt(const Pose& start, double sweep_moment_Nm);
     Equilibrium ipopt(const Pose& start, double sweep_moment_Nm, int max_iterations);
@@ -79,12 +85,14 @@ public:
     // Q and K at (pose, M): a kept evaluation at those bits, or a new one, then kept.
     void stateAt(const Pose& pose, double sweep_moment_Nm, GeneralizedState& out) const;
 
+    // A path's result judged as solve() judges it: residual, eigenvalues, conditioning and
+    // failure reason at its pose.
+    void finish(Equilibrium& e, double sweep_moment_Nm) const;
+
     const GeneralizedLoads& loads() const { return loads_; }
     const SolverSettings& settings() const { return settings_; }
 
 private:
-    void finish(Equilibrium& e, double sweep_moment_Nm) const;  // residual, eigenvalues, reason
-
     AnkleSystem& system_;
     GeneralizedLoads loads_;
     SolverSettings settings_;

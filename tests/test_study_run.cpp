@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -537,6 +538,39 @@ TEST(StudyCandidate, ARestInANeutralZoneIsTheRestRulesPose) {
     // Found by the zone's own phase I where Newton stalled, not by a minimising path.
     EXPECT_EQ(r.approach_stats.at(3).ipopt, 0);
     EXPECT_EQ(r.approach_stats.at(3).assembler, 0);
+}
+
+// A variant whose no-load equilibrium is unique, where Newton from the reference pose
+// stalls and the zone's phase I finds no interior: Newton allowed Levenberg–Marquardt
+// steps on the normal equations goes on from where it stopped to the rest that the
+// minimising paths found before (their poses below, to the solver's tolerance).
+// (Default study, run 1: candidate 8's strain-free variant, a zone of zero width where
+// every element is at its limit, went to Ipopt; candidate 69's random #0, a loaded rest
+// with a stiff joint, to the Assembler.)
+TEST(StudyCandidate, AUniqueRestWhereNewtonStallsNeedsNoMinimisingPath) {
+    const StudyDescription study = readDefaultStudy();
+    const std::vector<std::string> names = approachNames(study);
+    CandidateEvaluator evaluator(study);
+    struct Case {
+        int index;
+        std::string approach;
+        double theta_deg, x_mm, y_mm, tolerance;  // the rest before, and how near it must be
+    };
+    for (const Case& c :
+         {Case{8, "strain-free", 2.033377504066093, -0.11087464358646984, 0.24853714102704827, 1e-6},
+          Case{69, "random #0", -1.8992465132297438, -0.025514206614990157, 0.11115711753289094, 1e-10}}) {
+        SCOPED_TRACE("candidate " + std::to_string(c.index) + ", " + c.approach);
+        const CandidateRecord r = evaluator.evaluate(0, c.index);
+        ASSERT_TRUE(r.accepted) << r.reject_reason << ": " << r.reject_detail;
+        const size_t k = std::find(names.begin(), names.end(), c.approach) - names.begin();
+        ASSERT_LT(k, r.approach_rest.size());
+        EXPECT_EQ(r.approach_stats.at(k).ipopt, 0);
+        EXPECT_EQ(r.approach_stats.at(k).assembler, 0);
+        EXPECT_FALSE(r.approach_zone.at(k).wide());
+        EXPECT_NEAR(r.approach_rest[k][0], c.theta_deg, c.tolerance);
+        EXPECT_NEAR(r.approach_rest[k][1], c.x_mm, c.tolerance);
+        EXPECT_NEAR(r.approach_rest[k][2], c.y_mm, c.tolerance);
+    }
 }
 
 }  // namespace
