@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "model/anchored_load.h"
+#include "model/ipopt_application.h"
 #include "model/ipopt_dense_hessian.h"
 
 namespace ankle {

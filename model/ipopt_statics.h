@@ -12,7 +12,6 @@
 #include <string>
 
 #include "model/generalized_loads.h"
-#include "model/ipopt_application.h"
 
 namespace ankle {
 
