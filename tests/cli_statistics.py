@@ -38,24 +38,8 @@ def run(ankle, args):
     return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
 
 
-ONE_APPROACH_STUDY = """<?xml version="1.0"?>
-<ankle_study name="one approach" version="1">
-  <base_model file="{model}"/>
-  <approaches>
-    <approach name="strain-free" slack_factor="1"/>
-  </approaches>
-  <runs>
-    <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="12" seed="7"/>
-  </runs>
-</ankle_study>
-"""
-
-
 def one_approach(ankle, tmp):
-    model = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "xml", "planar_ankle.xml")
-    study = os.path.join(tmp, "one_approach.xml")
-    with open(study, "w", encoding="utf-8") as f:
-        f.write(ONE_APPROACH_STUDY.format(model=os.path.abspath(model)))
+    study = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "study_one_approach.xml")
     whole, s0, s1, merged = (os.path.join(tmp, n) for n in ("one", "one_s0", "one_s1", "one_merged"))
     steps = [(["study", study, "--quiet", "--out", whole], whole, True),
              (["study", study, "--quiet", "--shard", "0/2", "--out", s0], s0, False),

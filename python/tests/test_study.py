@@ -55,25 +55,13 @@ def test_study_file_and_bad_input(source_dir, tmp_path):
     assert not (tmp_path / "bad").exists()
 
 
-def test_a_single_approach_is_run_and_warned_of(planar_xml, tmp_path):
+def test_a_single_approach_is_run_and_warned_of(source_dir, tmp_path):
     # As `ankle study`: everything written, no comparisons, and the command's message (which
     # exits 2 there) as a warning here.
-    study_xml = tmp_path / "one_approach.xml"
-    study_xml.write_text(textwrap.dedent(f"""\
-        <?xml version="1.0"?>
-        <ankle_study name="one approach" version="1">
-          <base_model file="{planar_xml}"/>
-          <approaches>
-            <approach name="strain-free" slack_factor="1"/>
-          </approaches>
-          <runs>
-            <run id="1" geo_mod="0.5" mat_mod="0.5" m="5" candidates="4" seed="7"/>
-          </runs>
-        </ankle_study>
-        """))
-    with pytest.warns(UserWarning, match=r"one_approach\.xml:5: the study has a single approach \('strain-free'\): "
-                      r"nothing to compare"):
-        study = ap.run_study(study_xml, out=tmp_path / "s", threads=1, progress=False)
+    study_xml = source_dir / "tests" / "data" / "study_one_approach.xml"
+    with pytest.warns(UserWarning, match=r"study_one_approach\.xml:5: the study has a single approach "
+                      r"\('strain-free'\): nothing to compare"):
+        study = ap.run_study(study_xml, out=tmp_path / "s", models=4, threads=1, progress=False)
     assert study.run["summarized"] and study.summary["runs"][0]["comparisons"] == []
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # two approaches: no warning
