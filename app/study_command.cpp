@@ -14,6 +14,7 @@
 #include "app/study/study_manifest.h"
 #include "app/study/study_merge.h"
 #include "app/study/study_runner.h"
+#include "description/response_quantity.h"
 #include "xml/study_reader.h"
 
 namespace ankle {
@@ -97,10 +98,10 @@ int runPrecisionStudyCommand(const StudyArgs& a, const StudyDescription& study, 
     }
     const PrecisionResult& p = run.result;
     for (std::size_t r = 0; r < p.runs.size(); ++r)
-        std::printf("run %s: %d candidates, %s (widest half-width %.4f deg; %s vs %s %s)\n", grown.runs[r].id.c_str(),
+        std::printf("run %s: %d candidates, %s (widest half-width %.4f %s; %s vs %s %s)\n", grown.runs[r].id.c_str(),
                     p.runs[r].candidates, p.runs[r].converged ? "converged" : "stopped at --max-models",
-                    p.runs[r].worst_half_width_deg, p.runs[r].best.c_str(), p.runs[r].second.c_str(),
-                    p.runs[r].separated ? "separated" : "not separated");
+                    p.runs[r].worst_half_width, sweepResponse(grown.base).unit.c_str(), p.runs[r].best.c_str(),
+                    p.runs[r].second.c_str(), p.runs[r].separated ? "separated" : "not separated");
     std::printf("wrote %s: candidates.jsonl, summary.json, report.md, precision.json, study.json\n", a.out.c_str());
     return finished(grown, a.out);
 }
@@ -211,17 +212,17 @@ void addStudyCommand(CLI::App& app, CommandResult& result) {
                                 "Check the study, the options and (with --resume) the directory's records as the run "
                                 "would, then stop: nothing is written");
     const CLI::Validator positive(
-        [](std::string& text) { return std::stod(text) > 0 ? std::string() : "must be > 0 degrees, not " + text; },
-        "DEG > 0");
-    auto* precision =
-        cmd->add_option("--precision", a->precision_deg,
-                        "Sample each run in batches of " + std::to_string(kPrecisionBatch) +
-                            " until every approach's mean-error 95 % interval has this half-width [deg] and the best "
-                            "approach is separated from the second")
-            ->check(CLI::Number & positive)
-            ->excludes("--models")
-            ->excludes("--shard")
-            ->excludes(check);
+        [](std::string& text) { return std::stod(text) > 0 ? std::string() : "must be > 0, not " + text; }, "D > 0");
+    auto* precision = cmd->add_option("--precision", a->precision_deg,
+                                      "Sample each run in batches of " + std::to_string(kPrecisionBatch) +
+                                          " until every approach's mean-error 95 % interval has this half-width (in "
+                                          "the response's unit: deg, or "
+                                          "mm for a force sweep) and the best "
+                                          "approach is separated from the second")
+                          ->check(CLI::Number & positive)
+                          ->excludes("--models")
+                          ->excludes("--shard")
+                          ->excludes(check);
     cmd->add_option("--max-models", a->max_models, "With --precision: at most this many candidates per run")
         ->check(CLI::Validator(
             [](std::string& text) {

@@ -22,6 +22,7 @@
 #include "app/study/study_merge.h"
 #include "app/study/study_runner.h"
 #include "description/input_error.h"
+#include "description/response_quantity.h"
 #include "python/bindings.h"
 #include "xml/study_reader.h"
 
@@ -52,7 +53,7 @@ ResolvedStudy resolveStudy(const std::string& path, const std::string& out, int 
                            const std::optional<int>& max_models, const std::optional<std::string>& shard) {
     const RecordDetail detail = records ? parseRecordDetail(*records) : RecordDetail::Compact;
     if (precision_deg) {
-        if (!(*precision_deg > 0)) throw std::invalid_argument("precision must be > 0 deg");
+        if (!(*precision_deg > 0)) throw std::invalid_argument("precision must be > 0 (in the response's unit)");
         if (models > 0) throw std::invalid_argument("precision excludes models (the precision decides the count)");
         if (shard) throw std::invalid_argument("precision excludes shard (a precision study is not sharded)");
     }
@@ -119,12 +120,13 @@ py::dict runToPrecision(ResolvedStudy& s) {
         run = runPrecisionStudy(s.study, s.target, s.options.threads, s.options.progress, s.options.out_dir,
                                 s.options.resume, s.options.report, s.options.records);
     }
+    const std::string unit = sweepResponse(s.study.base).unit;
     py::list runs;
     for (const RunPrecision& r : run.result.runs) {
         py::dict d;
         d["candidates"] = r.candidates;
         d["converged"] = r.converged;
-        d["widest_half_width_deg"] = r.worst_half_width_deg;  // precision.json's key
+        d[("widest_half_width_" + unit).c_str()] = r.worst_half_width;  // precision.json's key
         d["best"] = r.best;
         d["second"] = r.second;
         d["separated"] = r.separated;
@@ -132,7 +134,7 @@ py::dict runToPrecision(ResolvedStudy& s) {
     }
     py::dict d;
     d["precision"] = runs;  // empty when interrupted
-    d["precision_deg"] = s.target.half_width_deg;
+    d[("precision_" + unit).c_str()] = s.target.half_width;
     d["max_models"] = s.target.max_models;
     d["reused"] = run.reused;
     d["interrupted_by"] = run.interrupted_by;

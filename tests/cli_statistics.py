@@ -5,7 +5,8 @@
              runs[].error_deg[name].ci95 and best_share beside the old avg and max, and the
              same summary.json bytes with 1 and 2 threads;
   report     report.md has the comparison table, the generated findings and the paper's claim;
-  precision  `--precision 5 --max-models 100` stops after one batch and writes precision.json;
+  precision  `--precision 5 --max-models 100` stops after one batch and writes precision.json,
+             whose half-widths are in the response's unit (mm on the knee's force sweep);
              a precision study whose records were cut short resumes (`--resume`) to the bytes
              of one never stopped, and refuses another target;
   sensitivity `ankle sensitivity --samples 4` unsharded, and as shards 0/2 and 1/2 merged,
@@ -152,6 +153,20 @@ def main():
                 fail("precision", f"counts {[x['candidates'] for x in p['runs']]}")
             if json.load(open(os.path.join(prec, "summary.json")))["candidates"] != 100 * len(p["runs"]):
                 fail("precision", "summary.json does not hold the batches")
+            if "precision_deg" not in p or any("widest_half_width_deg" not in x for x in p["runs"]):
+                fail("precision", f"the ankle's precision.json is not in degrees: {sorted(p)}")
+        knee = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "study_knee_precision_small.xml")
+        prec_mm = os.path.join(tmp, "prec_mm")
+        r = run(ankle, ["study", knee, "--precision", "50", "--max-models", "100", "--threads", "2", "--quiet",
+                        "--out", prec_mm])
+        if r.returncode != 0:
+            fail("precision (mm)", f"exit {r.returncode}: {r.stderr}")
+        else:
+            p = json.load(open(os.path.join(prec_mm, "precision.json")))
+            if p.get("precision_mm") != 50 or "precision_deg" in p:
+                fail("precision (mm)", f"the knee's target is not in mm: {sorted(p)}")
+            if any("widest_half_width_mm" not in x or "widest_half_width_deg" in x for x in p["runs"]):
+                fail("precision (mm)", f"the knee's half-widths are not in mm: {p['runs']}")
 
         precision_resume(ankle, tmp)
 

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "app/report/gnuplot.h"
+#include "app/report/response_axes.h"
 #include "app/report/study_report.h"
 #include "app/study/study_types.h"
+#include "description/response_quantity.h"
 #include "support/temp_dir.h"
 #include "xml/default_model.h"
 #include "xml/model_reader.h"
@@ -205,6 +207,26 @@ TEST(StudyReport, TablesHoldOurNumbersAndThePapersBeside) {
     EXPECT_TRUE(has(md, "| no convergence | 2% shortening | 1 | 0 | 0 | 1 | run 1 #2: load step 37 (M = 2.4 N·m) |"))
         << md;
     EXPECT_TRUE(has(md, "| invalid geometry | geometry | 0 | 0 | 1 | 1 |"));
+}
+
+// A figure names the response as the sweep makes it: the knee's varus–valgus moment (about
+// x) turns the tibia in inversion, the Lachman force displaces it in mm, the ankle's moment
+// flexes it.
+TEST(StudyReport, FigureAxesNameTheResponseTheSweepMakes) {
+    const auto axesOf = [](const std::string& file) {
+        return report::responseAxes(sweepResponse(readModelFile(std::string(ANKLE_SOURCE_DIR) + "/xml/" + file)));
+    };
+    const report::ResponseAxes varus = axesOf("knee_varus_valgus.xml");
+    EXPECT_EQ(varus.unit, "deg");
+    EXPECT_TRUE(has(varus.load_label, "inversion moment")) << varus.load_label;
+    EXPECT_TRUE(has(varus.response_label, "inversion")) << varus.response_label;
+    EXPECT_FALSE(has(varus.load_label + varus.response_label, "flexion"));
+    const report::ResponseAxes lachman = axesOf("knee_lachman.xml");
+    EXPECT_EQ(lachman.unit, "mm");
+    EXPECT_EQ(lachman.load_label, "external force F [N]");
+    const report::ResponseAxes ankle = axesOf("planar_ankle.xml");
+    EXPECT_EQ(ankle.load_label, "external flexion moment M [N·m]");
+    EXPECT_EQ(ankle.symbol, "Δθ");
 }
 
 TEST(StudyReport, FiguresAreRealImages) {

@@ -35,7 +35,7 @@ std::vector<RunRow> runRows(const StudyDescription& study, const StudySummary& s
         if (row.id.empty()) row.id = std::to_string(i + 1);
         // The paper's tables are the two-body planar ankle's: no other model's runs match them.
         row.paper = fitsTwoBodyPath(study.base) ? paper::runIndex(row.geo, row.mat, row.m) : -1;
-        row.unit = sweepResponse(study.base).unit;
+        row.response = sweepResponse(study.base);
         rows.push_back(row);
     }
     return rows;

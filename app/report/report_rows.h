@@ -7,6 +7,7 @@
 
 #include "app/report/report_format.h"
 #include "app/study/study_types.h"
+#include "description/response_quantity.h"
 
 namespace ankle::report {
 
@@ -16,10 +17,13 @@ struct RunRow {
     int candidates = 0, accepted = 0;
     const RunSummary* summary = nullptr;
     int paper = -1;  // row of the paper's tables, or -1
-    // The error's unit (the sweep's response's, description/response_quantity.h), and a
-    // value in it as the text writes it: "0.743°" or "0.743 mm".
-    std::string unit = "deg";
-    std::string withUnit(double v, int digits) const { return fixed(v, digits) + (unit == "deg" ? "°" : " " + unit); }
+    // The sweep's response (description/response_quantity.h), whose unit the error shares, and
+    // a value in it as the text writes it: "0.743°" or "0.743 mm".
+    ResponseQuantity response{"dtheta", "deg"};
+    const std::string& unit() const { return response.unit; }
+    std::string withUnit(double v, int digits) const {
+        return fixed(v, digits) + (unit() == "deg" ? "°" : " " + unit());
+    }
     std::string label() const { return "run " + id; }
     std::string params() const { return "geo ±" + param(geo) + " mm, mat ±" + param(mat) + " %, m = " + param(m); }
 };

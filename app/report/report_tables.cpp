@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/report/paper_values.h"
+#include "app/report/response_axes.h"
 #include "app/report/statistics_tables.h"
 #include "description/response_quantity.h"
 
@@ -138,8 +139,7 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
     std::ostringstream md;
     const std::vector<std::string> approaches = approachList(study, summary);
     const ResponseQuantity response = sweepResponse(study.base);
-    // The response's symbol: a rotation's Δθ, or a displacement's Δd.
-    const std::string d = response.unit == "deg" ? "Δθ" : "Δd";
+    const std::string d = responseAxes(response).symbol;
     // Table 3.
     md << "## Table 3: error of the prestrain approaches [" << response.unit << "]\n\n"
        << "Each approach's error on a model is the mean over the load steps of |" << d << "_approach − " << d

@@ -1,12 +1,14 @@
 // How the report's figures name a study's sweep and its response: a moment sweep's angular
-// response in degrees, or a force sweep's displacement in mm (the response's unit,
-// description/response_quantity.h, which the error shares).
+// response in degrees (flexion, inversion or internal rotation, as the moment's axis makes
+// it), or a force sweep's displacement in mm (the response of description/response_quantity.h,
+// whose unit the error shares).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "app/report/report_rows.h"
+#include "description/response_quantity.h"
 
 namespace ankle::report {
 
@@ -20,11 +22,11 @@ struct ResponseAxes {
     std::string unit_word;       // "degrees"
 };
 
-ResponseAxes responseAxes(const std::string& unit);
+ResponseAxes responseAxes(const ResponseQuantity& response);
 
-// The axes of the runs' errors (every run's unit is the base model's).
+// The axes of the runs' errors (every run's response is the base model's).
 inline ResponseAxes responseAxes(const std::vector<RunRow>& rows) {
-    return responseAxes(rows.empty() ? "deg" : rows.front().unit);
+    return responseAxes(rows.empty() ? ResponseQuantity{"dtheta", "deg"} : rows.front().response);
 }
 
 }  // namespace ankle::report

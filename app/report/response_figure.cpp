@@ -103,7 +103,7 @@ std::string responseScript(FigureWriter& w, const std::string& title, int panels
     std::vector<Panel> per_run;
     for (int r : group.runs) per_run.push_back(panelOf(r, sorted, study, summary, range));
     std::ostringstream s;
-    s << axesLines(title, panels, range, responseAxes(sweepResponse(study.base).unit));
+    s << axesLines(title, panels, range, responseAxes(sweepResponse(study.base)));
     std::string base_clause;
     if (!base.empty()) {
         std::ostringstream d;
@@ -142,7 +142,7 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                           const StudySummary& summary) {
     FigurePlan plan;
     plan.stem = "responses_geo_" + fileSafe(param(group.geo)) + "mm";
-    const ResponseAxes axes = responseAxes(sweepResponse(study.base).unit);
+    const ResponseAxes axes = responseAxes(sweepResponse(study.base));
     plan.title = "Figs. 3–4 analogue: reference " + axes.responses + ", geo_mod ±" + param(group.geo) + " mm";
     plan.caption = "The reference " + axes.responses + " " + axes.symbol + "(" + axes.load_symbol +
                    ") of the accepted models of " + group.runList(rows) +

@@ -32,7 +32,7 @@ Oriented orient(const PairComparison& c) {
 }
 
 // The error's unit, every run's.
-std::string unitOf(const std::vector<RunRow>& rows) { return rows.empty() ? "deg" : rows.front().unit; }
+std::string unitOf(const std::vector<RunRow>& rows) { return rows.empty() ? "deg" : rows.front().unit(); }
 
 std::string interval(double lo, double hi) { return "[" + fixed(lo, 3) + ", " + fixed(hi, 3) + "]"; }
 

@@ -16,10 +16,11 @@
 #include "app/study/parallel_evaluation.h"
 #include "app/study/study_manifest.h"
 #include "app/study/study_runner.h"
+#include "description/response_quantity.h"
 
 namespace ankle {
 
-RunPrecision precisionOf(const RunStatistics& stats, double half_width_deg, int candidates) {
+RunPrecision precisionOf(const RunStatistics& stats, double half_width, int candidates) {
     RunPrecision p;
     p.candidates = candidates;
     const ApproachError *best = nullptr, *second = nullptr;
@@ -29,7 +30,7 @@ RunPrecision precisionOf(const RunStatistics& stats, double half_width_deg, int 
             finite = false;
             continue;
         }
-        p.worst_half_width_deg = std::max(p.worst_half_width_deg, (e.ci95_hi_deg - e.ci95_lo_deg) / 2);
+        p.worst_half_width = std::max(p.worst_half_width, (e.ci95_hi_deg - e.ci95_lo_deg) / 2);
         if (!best || e.avg_deg < best->avg_deg) {
             second = best;
             best = &e;
@@ -44,7 +45,7 @@ RunPrecision precisionOf(const RunStatistics& stats, double half_width_deg, int 
             if ((c.a == p.best && c.b == p.second) || (c.a == p.second && c.b == p.best))
                 p.separated = c.ci95_lo_deg > 0 || c.ci95_hi_deg < 0;
     if (!second) p.separated = best != nullptr;  // a single approach: nothing to separate
-    p.converged = finite && p.worst_half_width_deg <= half_width_deg && p.separated;
+    p.converged = finite && p.worst_half_width <= half_width && p.separated;
     return p;
 }
 
@@ -60,20 +61,21 @@ bool samplePerRun(StudyDescription& study, const PrecisionTarget& target, int th
     const std::vector<std::string> names = approachNames(study);
     state.assign(n_runs, RunPrecision{});
     std::vector<bool> done(n_runs, false);
+    const std::string unit = sweepResponse(study.base).unit;
     auto check = [&](std::size_t r, int round) {
         const int count = static_cast<int>(per_run[r].size());
         std::vector<const CandidateRecord*> recs;
         for (const CandidateRecord& c : per_run[r]) recs.push_back(&c);
         const RunStatistics st = pairedStatistics(names, acceptedErrors(recs, static_cast<int>(r), names.size()),
                                                   bootstrapSeed(study.runs[r].seed));
-        state[r] = precisionOf(st, target.half_width_deg, count);
+        state[r] = precisionOf(st, target.half_width, count);
         done[r] = state[r].converged || count >= target.max_models;
         if (progress)
-            std::fprintf(stderr,
-                         "precision: round %d, run %s: %d candidates, widest half-width %.4f deg, %s vs %s %s%s\n",
-                         round, study.runs[r].id.c_str(), count, state[r].worst_half_width_deg, state[r].best.c_str(),
-                         state[r].second.c_str(), state[r].separated ? "separated" : "not separated",
-                         state[r].converged ? " -> done" : (done[r] ? " -> stopped at --max-models" : ""));
+            std::fprintf(
+                stderr, "precision: round %d, run %s: %d candidates, widest half-width %.4f %s, %s vs %s %s%s\n", round,
+                study.runs[r].id.c_str(), count, state[r].worst_half_width, unit.c_str(), state[r].best.c_str(),
+                state[r].second.c_str(), state[r].separated ? "separated" : "not separated",
+                state[r].converged ? " -> done" : (done[r] ? " -> stopped at --max-models" : ""));
     };
     // Records read back: a run at a batch boundary had its check there (a run that had passed
     // it would have no records beyond), so it is made again; a run inside a batch finishes it.
@@ -121,9 +123,10 @@ PrecisionResult collect(StudyDescription& study, std::vector<std::vector<Candida
 
 std::string precisionJson(const StudyDescription& study, const PrecisionResult& result, const PrecisionTarget& target) {
     // What the rule did, beside the summary (which has every run's final count).
+    const std::string unit = sweepResponse(study.base).unit;
     JsonWriter w;
     w.beginObject()
-        .field("precision_deg", target.half_width_deg)
+        .field("precision_" + unit, target.half_width)
         .field("batch", kPrecisionBatch)
         .field("max_models", target.max_models);
     w.key("runs").beginArray();
@@ -132,7 +135,7 @@ std::string precisionJson(const StudyDescription& study, const PrecisionResult& 
         w.beginObject()
             .field("id", study.runs[r].id)
             .field("candidates", x.candidates)
-            .field("widest_half_width_deg", x.worst_half_width_deg)
+            .field("widest_half_width_" + unit, x.worst_half_width)
             .field("best", x.best)
             .field("second", x.second)
             .field("separated", x.separated)
@@ -167,7 +170,7 @@ PrecisionRun runPrecisionStudy(StudyDescription& study, const PrecisionTarget& t
     const DirectoryLock lock(dir);
     const InterruptGuard interrupt_guard;
     StudyManifest manifest = makeManifest(study, 0, Shard{}, threads, records);
-    manifest.precision_deg = target.half_width_deg;
+    manifest.precision_deg = target.half_width;
     manifest.precision_max_models = target.max_models;
     manifest.planned = 0;  // the rule decides
     const std::string manifest_path = dir + "/" + study_files::kManifest;

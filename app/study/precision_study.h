@@ -18,22 +18,24 @@ namespace ankle {
 constexpr int kPrecisionBatch = 100;         // candidates a run grows by between checks
 constexpr int kPrecisionDefaultMax = 20000;  // per run, when --max-models is not given
 
+// The half-widths are in the response's unit (description/response_quantity.h): degrees for
+// a moment sweep, mm for a force sweep.
 struct PrecisionTarget {
-    double half_width_deg = 0.05;
+    double half_width = 0.05;
     int max_models = kPrecisionDefaultMax;  // per run, ≥ kPrecisionBatch
 };
 
 // One run's state after a check.
 struct RunPrecision {
     int candidates = 0;
-    double worst_half_width_deg = 0;  // the widest of the approaches' mean intervals, / 2
-    std::string best, second;         // lowest and second-lowest mean
-    bool separated = false;           // their comparison interval excludes 0
+    double worst_half_width = 0;  // the widest of the approaches' mean intervals, / 2
+    std::string best, second;     // lowest and second-lowest mean
+    bool separated = false;       // their comparison interval excludes 0
     bool converged = false;
 };
 
 // The check on one run's statistics.
-RunPrecision precisionOf(const RunStatistics& stats, double half_width_deg, int candidates);
+RunPrecision precisionOf(const RunStatistics& stats, double half_width, int candidates);
 
 struct PrecisionResult {
     std::vector<CandidateRecord> records;  // in (run, index) order

@@ -16,7 +16,7 @@ class Study:
     def __init__(self, directory, run):
         self.directory = directory
         # planned, reused, computed, accepted, recorded, summarized, wall_s; for a precision
-        # study precision (per run), precision_deg, max_models, reused
+        # study precision (per run), precision_deg (precision_mm for a force sweep), max_models, reused
         self.run = run
 
     @property
@@ -76,7 +76,8 @@ class Study:
     def __repr__(self):
         if "precision" in self.run:
             counts = [r["candidates"] for r in self.run["precision"]]
-            return f"Study({self.directory!r}, to {self.run['precision_deg']} deg: {counts} candidates)"
+            key = next(k for k in self.run if k.startswith("precision_"))
+            return f"Study({self.directory!r}, to {self.run[key]} {key[len('precision_'):]}: {counts} candidates)"
         return f"Study({self.directory!r}, {self.run['accepted']} of {self.run['planned']} accepted)"
 
 
@@ -148,7 +149,8 @@ def run_study(path=None, out=None, models=None, threads=None, progress=True, res
     is run and written complete (no comparisons in its summary), and a UserWarning says so
     with the command's message, where `ankle study` exits with 2.
 
-    With `precision` (deg), as `ankle study --precision`: each run grows in batches until
+    With `precision` (in the response's unit: deg, or mm for a force sweep), as
+    `ankle study --precision`: each run grows in batches until
     every approach's mean-error interval has that half-width and the best approach is
     separated from the second, or until `max_models` per run (20000 if None); the Study's
     `run["precision"]` then says per run the candidates it took. `models` is refused with
