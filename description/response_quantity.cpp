@@ -6,12 +6,16 @@
 namespace ankle {
 
 ResponseQuantity sweepResponse(const ModelDescription& model) {
-    const Load& load = model.load;
-    if (fitsTwoBodyPath(model)) return {"dtheta", "deg"};
-    if (load.force_sweep) return {"displacement", "mm"};
-    if (load.sweep_axis.x() != 0) return {"dinversion", "deg"};
-    if (load.sweep_axis.y() != 0) return {"dinternal_rotation", "deg"};
-    return {"dtheta", "deg"};
+    if (fitsTwoBodyPath(model)) return {"dtheta", "deg", ResponseQuantity::Motion::Flexion};
+    return generalResponse(model.load);
+}
+
+ResponseQuantity generalResponse(const Load& load) {
+    using Motion = ResponseQuantity::Motion;
+    if (load.force_sweep) return {"displacement", "mm", Motion::Displacement};
+    if (load.sweep_axis.x() != 0) return {"dinversion", "deg", Motion::Inversion};
+    if (load.sweep_axis.y() != 0) return {"dinternal_rotation", "deg", Motion::InternalRotation};
+    return {"dtheta", "deg", Motion::Flexion};
 }
 
 std::vector<std::string> recordedCoordinates(const ModelDescription& model) {

@@ -12,8 +12,12 @@
 namespace ankle {
 
 struct ResponseQuantity {
-    std::string name;                                         // "dtheta"
-    std::string unit;                                         // "deg" for a rotation, "mm" for a displacement
+    // What of the loaded body's motion it is: its rotation about z, x or y (the angles of the
+    // z–x–y sequence), or its load point's displacement along the force.
+    enum class Motion { Flexion, Inversion, InternalRotation, Displacement };
+    std::string name;  // "dtheta"
+    std::string unit;  // "deg" for a rotation, "mm" for a displacement
+    Motion motion = Motion::Flexion;
     std::string column() const { return name + "_" + unit; }  // "dtheta_deg"
 };
 
@@ -22,6 +26,8 @@ struct ResponseQuantity {
 // `dinversion_deg`, `dinternal_rotation_deg`) or the load point's displacement along the
 // force's (`displacement_mm`).
 ResponseQuantity sweepResponse(const ModelDescription& model);
+// The general path's, from the load alone.
+ResponseQuantity generalResponse(const Load& load);
 
 // The two-body path's are the joint type's reported columns (theta_deg, x_mm, y_mm, then
 // its extra_reported); the general path's every joint's coordinates as the model names

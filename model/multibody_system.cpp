@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "description/joint_types.h"
+#include "description/response_quantity.h"
 #include "model/force_elements.h"
 #include "model/pose_angles.h"
 
@@ -143,20 +144,17 @@ double MultibodySystem::coordinateValue(const Eigen::VectorXd& q, int i) const {
     return kinematics_.mobilities()[i].rotation ? kDegPerRad * q[i] : q[i];
 }
 
-std::string MultibodySystem::responseColumn() const {
-    if (forces_.forceSweep()) return "displacement_mm";
-    const Eigen::Vector3d& a = forces_.sweepAxis();
-    if (a.x() != 0) return "dinversion_deg";
-    if (a.y() != 0) return "dinternal_rotation_deg";
-    return "dtheta_deg";
-}
+std::string MultibodySystem::responseColumn() const { return generalResponse(model_.load).column(); }
 
 double MultibodySystem::response(const Configuration& c) const {
     const Pose& loaded = c.bodies[forces_.loadedBody()];
-    if (forces_.forceSweep()) return loaded.toFixed(forces_.loadPoint()).dot(forces_.sweepAxis());
-    const Eigen::Vector3d& a = forces_.sweepAxis();
-    if (a.x() != 0) return inversionDeg(loaded.R);
-    if (a.y() != 0) return internalRotationDeg(loaded.R);
+    switch (generalResponse(model_.load).motion) {
+        case ResponseQuantity::Motion::Displacement:
+            return loaded.toFixed(forces_.loadPoint()).dot(forces_.sweepAxis());
+        case ResponseQuantity::Motion::Inversion: return inversionDeg(loaded.R);
+        case ResponseQuantity::Motion::InternalRotation: return internalRotationDeg(loaded.R);
+        case ResponseQuantity::Motion::Flexion: break;
+    }
     return flexionDeg(loaded.R);
 }
 
