@@ -114,9 +114,25 @@ void MultibodyForces::evaluate(const Configuration& c, double sweep, MultibodyLo
         else addPath(e, work_[i], c, out, with_stiffness);
     }
 
-    // The moment: Q_i = M·a_i over the loaded body's rotations; an outer rotation l turns
-    // an inner axis a_i by a_l × a_i.
     const Eigen::Vector3d M = (force_sweep_ ? 0.0 : kNmmPerNm * sweep) * sweep_axis_ + constant_moment_Nmm_;
+    addMoment(M, c, out, with_stiffness);
+    const Pose& loaded = c.bodies[loaded_body_];
+    if (force_sweep_)
+        addForce(loaded_body_, loaded.toFixed(load_point_mm_), sweep * sweep_axis_, c, out, with_stiffness);
+    if (!constant_force_N_.isZero(0.0)) addForce(loaded_body_, loaded.p_mm, constant_force_N_, c, out, with_stiffness);
+}
+
+void MultibodyForces::sweepDerivative(const Configuration& c, MultibodyLoads& out) const {
+    out.Q.setZero(kinematics_.coordinateCount());
+    if (force_sweep_)
+        addForce(loaded_body_, c.bodies[loaded_body_].toFixed(load_point_mm_), sweep_axis_, c, out, false);
+    else addMoment(kNmmPerNm * sweep_axis_, c, out, false);
+}
+
+void MultibodyForces::addMoment(const Eigen::Vector3d& M, const Configuration& c, MultibodyLoads& out,
+                                bool with_stiffness) const {
+    // Q_i = M·a_i over the loaded body's rotations; an outer rotation l turns an inner
+    // axis a_i by a_l × a_i.
     const std::vector<int>& path = kinematics_.path(loaded_body_);
     const std::vector<Mobility>& mob = kinematics_.mobilities();
     for (std::size_t k = 0; k < path.size(); ++k) {
@@ -129,10 +145,6 @@ void MultibodyForces::evaluate(const Configuration& c, double sweep, MultibodyLo
             if (mob[l].rotation) out.K(i, l) -= M.dot(c.axis[l].cross(c.axis[i]));
         }
     }
-    const Pose& loaded = c.bodies[loaded_body_];
-    if (force_sweep_)
-        addForce(loaded_body_, loaded.toFixed(load_point_mm_), sweep * sweep_axis_, c, out, with_stiffness);
-    if (!constant_force_N_.isZero(0.0)) addForce(loaded_body_, loaded.p_mm, constant_force_N_, c, out, with_stiffness);
 }
 
 void MultibodyForces::addForce(int body, const Eigen::Vector3d& x, const Eigen::Vector3d& F, const Configuration& c,

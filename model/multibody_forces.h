@@ -65,6 +65,9 @@ public:
 
     // Q and (when asked) K at the configuration under the sweep's value (N·m or N).
     void evaluate(const Configuration& c, double sweep, MultibodyLoads& out, bool with_stiffness) const;
+    // ∂Q/∂sweep at the configuration (into out.Q; out.K untouched). Q is linear in the
+    // sweep: Q(s1) = Q(s0) + (s1 − s0)·∂Q/∂s.
+    void sweepDerivative(const Configuration& c, MultibodyLoads& out) const;
 
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
@@ -106,6 +109,8 @@ private:
                         bool with_stiffness) const;
     // Q −= T ∂m/∂q and K += the element's K, from its coordinates to all.
     void scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const;
+    // A moment [N·mm] on the loaded body, constant in the fixed frame.
+    void addMoment(const Eigen::Vector3d& M, const Configuration& c, MultibodyLoads& out, bool with_stiffness) const;
     // A force [N] at a point of a body, constant in the fixed frame.
     void addForce(int body, const Eigen::Vector3d& x, const Eigen::Vector3d& F, const Configuration& c,
                   MultibodyLoads& out, bool with_stiffness) const;

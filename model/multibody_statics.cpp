@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "model/continuation.h"
@@ -28,14 +29,30 @@ struct Evaluation {
 // falls back on; the workspaces are kept from one solve to the next.
 class TreeNewton {
 public:
-    TreeNewton(const MultibodySystem& system, double sweep) : system_(system), sweep_(sweep) {}
+    explicit TreeNewton(const MultibodySystem& system) : system_(system) {}
 
-    void start(const Eigen::VectorXd& q0) {
+    // Begins at q0 under the sweep's value.
+    void start(const Eigen::VectorXd& q0, double sweep) {
+        sweep_ = sweep;
         q_ = q0;
         evaluate(q_, at_);
     }
+    // Begins at an evaluation made under the sweep's value (taken from `at`).
+    void start(Evaluation& at, double sweep) {
+        sweep_ = sweep;
+        std::swap(at_, at);
+        q_ = at_.c.q;
+    }
     const Eigen::VectorXd& q() const { return q_; }
     const Evaluation& at() const { return at_; }
+    // Hands the current evaluation over to `out` (this one is then spent until the next start).
+    void release(Evaluation& out) { std::swap(at_, out); }
+
+    // Q and K at q under the sweep's value.
+    void evaluate(const Eigen::VectorXd& q, Evaluation& out) const {
+        system_.configure(q, out.c);
+        system_.freeLoads(out.c, sweep_, out.Q, out.K, true);
+    }
 
     // One step that lowers ½|Q|²: Newton's with a line search, else damped on the normal
     // equations, else the compliance step; mu carries the damping between steps.
@@ -57,11 +74,6 @@ public:
     }
 
 private:
-    void evaluate(const Eigen::VectorXd& q, Evaluation& out) const {
-        system_.configure(q, out.c);
-        system_.freeLoads(out.c, sweep_, out.Q, out.K, true);
-    }
-
     // Takes the step t·du where it brings ½|Q|² below the bound.
     bool lowers(double t, const Eigen::VectorXd& du, double bound) {
         trial_q_ = q_;
@@ -131,7 +143,7 @@ private:
     }
 
     const MultibodySystem& system_;
-    double sweep_;
+    double sweep_ = 0;
     Eigen::VectorXd q_, trial_q_;
     Evaluation at_, trial_;
     Eigen::VectorXd du_, D_, D2_, KtQ_;
@@ -152,13 +164,9 @@ void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
     }
 }
 
-}  // namespace
-
-TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& q0, double sweep,
-                          const SolverSettings& settings, int max_iterations) {
+// Newton's iteration from where `newton` started, to the tolerance or the budget.
+TreeEquilibrium iterate(TreeNewton& newton, const SolverSettings& settings, int max_iterations) {
     TreeEquilibrium e;
-    TreeNewton newton(system, sweep);
-    newton.start(q0);
     double mu = 0;  // 0: Newton; > 0: damped
     for (int it = 0;; ++it) {
         const Evaluation& at = newton.at();
@@ -174,19 +182,105 @@ TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& 
     return e;
 }
 
-namespace {
-
-// From a solved point (q, s0) to s1, halving the step on failure.
-TreeEquilibrium step(const MultibodySystem& system, const SolverSettings& settings, const Eigen::VectorXd& from,
-                     double s0, double s1, int& subdivisions) {
-    const auto solve = [&](const Eigen::VectorXd& start, double, double to) {
-        return solveTree(system, start, to, settings, settings.max_newton_iterations);
-    };
-    const auto qOf = [](const TreeEquilibrium& e) { return e.q; };
-    return halvingStep<TreeEquilibrium>(solve, qOf, from, s0, s1, 0, settings.max_subdivisions, subdivisions);
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return a.size() == b.size() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
+// The sweep's load steps, each from a solved point (q, s0) to s1, halved on failure; one
+// workspace for all of them, and the last solved point's evaluation kept for the next
+// step's predictor.
+class TreeContinuation {
+public:
+    TreeContinuation(const MultibodySystem& system, const SolverSettings& settings)
+        : system_(system), settings_(settings), newton_(system) {}
+
+    TreeEquilibrium step(const Eigen::VectorXd& from, double s0, double s1, int& subdivisions) {
+        const auto solve = [&](const Eigen::VectorXd& start, double a, double b) { return solveFrom(start, a, b); };
+        const auto qOf = [](const TreeEquilibrium& e) { return e.q; };
+        return halvingStep<TreeEquilibrium>(solve, qOf, from, s0, s1, 0, settings_.max_subdivisions, subdivisions);
+    }
+
+private:
+    TreeEquilibrium solveFrom(const Eigen::VectorXd& from, double s0, double s1) {
+        const bool predicted = startPredicted(from, s0, s1);
+        TreeEquilibrium e = iterate(newton_, settings_, settings_.max_newton_iterations);
+        if (e.solved) {
+            newton_.release(kept_.at);
+            kept_.sweep = s1;
+            kept_.valid = true;
+            std::swap(kept_.origin_tangent, tangent_);
+            kept_.origin_sweep = s0;
+            kept_.has_origin = predicted;
+        }
+        return e;
+    }
+
+    // Newton's start at s1, predicted from the solved point (from, s0): the Newton step
+    // there with s0's stiffness, plus the tangent dq/ds = K⁻¹ ∂Q/∂s times the step, plus
+    // the curvature the tangent at the point before it gives, ½ (dt/ds) Δs², where that
+    // one's prediction was taken. No evaluation at s1 is needed for it: Q is linear in the
+    // sweep. Taken only where it lowers the residual below Q(from, s1)'s, since near a
+    // slack rest K is positive but tiny and its step shoots far off. The equilibrium
+    // Newton reaches is the model's either way; from nearer it, in fewer iterations.
+    // Whether the prediction was taken.
+    bool startPredicted(const Eigen::VectorXd& from, double s0, double s1) {
+        if (!(kept_.valid && kept_.sweep == s0 && sameBits(kept_.at.c.q, from))) {
+            newton_.start(from, s0);
+            newton_.release(kept_.at);
+            kept_.sweep = s0;
+            kept_.valid = true;
+            kept_.has_origin = false;
+        }
+        const Evaluation& at = kept_.at;
+        const double h = s1 - s0;
+        system_.freeSweepDerivative(at.c, dQ_);
+        Q1_ = at.Q + h * dQ_;
+        if (at.K.allFinite()) {
+            lu_.compute(at.K);
+            tangent_ = lu_.solve(dQ_);
+            du_ = lu_.solve(at.Q);
+            du_ += h * tangent_;
+            if (kept_.has_origin) du_ += (0.5 * h * h / (s0 - kept_.origin_sweep)) * (tangent_ - kept_.origin_tangent);
+            if (du_.allFinite()) {
+                predicted_q_ = from;
+                const std::vector<int>& free = system_.freeCoordinates();
+                for (std::size_t i = 0; i < free.size(); ++i)
+                    predicted_q_[free[i]] += du_[static_cast<Eigen::Index>(i)];
+                newton_.start(predicted_q_, s1);
+                if (newton_.at().Q.allFinite() && residualNorm(newton_.at().Q) < residualNorm(Q1_)) return true;
+            }
+        }
+        newton_.start(from, s1);
+        return false;
+    }
+
+    // Where the last solve ended, and the tangent at the point it started from.
+    struct Kept {
+        Evaluation at;
+        double sweep = 0;
+        bool valid = false;
+        Eigen::VectorXd origin_tangent;
+        double origin_sweep = 0;
+        bool has_origin = false;  // its prediction was taken
+    };
+
+    const MultibodySystem& system_;
+    const SolverSettings& settings_;
+    TreeNewton newton_;
+    Kept kept_;
+    Eigen::VectorXd dQ_, Q1_, tangent_, du_, predicted_q_;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
+
 }  // namespace
+
+TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& q0, double sweep,
+                          const SolverSettings& settings, int max_iterations) {
+    TreeNewton newton(system);
+    newton.start(q0, sweep);
+    return iterate(newton, settings, max_iterations);
+}
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings) {
     TreeSweep out;
@@ -202,10 +296,11 @@ TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const 
         for (TreeSweepPoint& p : out.points) p.equilibrium.q = out.rest.q;
         return out;
     }
+    TreeContinuation continuation(system, settings);
     continueFromRest(
         out.points, out.rest, [](const TreeSweepPoint& p) { return p.sweep; }, [&](int) { return out.rest.q; },
         [&](const Eigen::VectorXd& from, double s0, double s1, int& subdivisions) {
-            return step(system, settings, from, s0, s1, subdivisions);
+            return continuation.step(from, s0, s1, subdivisions);
         },
         [](const TreeEquilibrium& e) { return e.q; });
     return out;

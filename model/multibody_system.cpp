@@ -130,6 +130,13 @@ void MultibodySystem::freeLoads(const Configuration& c, double sweep, Eigen::Vec
         for (int i = 0; i < m; ++i) K(i, j) = all.K(free_[i], free_[j]);
 }
 
+void MultibodySystem::freeSweepDerivative(const Configuration& c, Eigen::VectorXd& dQ) const {
+    thread_local MultibodyLoads all;
+    forces_.sweepDerivative(c, all);
+    dQ.resize(static_cast<Eigen::Index>(free_.size()));
+    for (std::size_t i = 0; i < free_.size(); ++i) dQ[static_cast<Eigen::Index>(i)] = all.Q[free_[i]];
+}
+
 std::vector<std::string> MultibodySystem::coordinateColumns() const {
     std::vector<std::string> out;
     for (const Mobility& m : kinematics_.mobilities()) {

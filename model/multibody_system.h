@@ -38,6 +38,8 @@ public:
     // Q and (when asked) K over the free coordinates at c under the sweep's value.
     void freeLoads(const Configuration& c, double sweep, Eigen::VectorXd& Q, Eigen::MatrixXd& K,
                    bool with_stiffness) const;
+    // ∂Q/∂sweep over the free coordinates at c (model/multibody_forces.h).
+    void freeSweepDerivative(const Configuration& c, Eigen::VectorXd& dQ) const;
 
     // The coordinates' names as the outputs give them (`JOINT.COORD_deg`, `theta_deg`) and
     // their values in those units.

@@ -238,6 +238,27 @@ TEST(Multibody, ViaPointPathStiffnessIsTheDerivativeOfItsForces) {
     expectForcesFromEnergy(system, q);
 }
 
+// Q is linear in the sweep, along what the continuation's predictor takes as ∂Q/∂s: for a
+// moment sweep and a force sweep.
+TEST(Multibody, SweepDerivativeIsTheChangeOfTheForcesPerSweep) {
+    for (const bool force : {false, true}) {
+        ModelDescription m = threeBodyPlanar();
+        m.load.force_sweep = force;
+        m.load.point_mm = {10, -30, 0};
+        m.load.sweep_axis = force ? Eigen::Vector3d(0.6, -0.8, 0) : Eigen::Vector3d::UnitZ();
+        const MultibodySystem system(m);
+        Configuration c;
+        system.configure(someConfiguration(system.kinematics().coordinateCount()), c);
+        Eigen::VectorXd Q0, Q1, dQ;
+        Eigen::MatrixXd K;
+        system.freeLoads(c, 1.5, Q0, K, false);
+        system.freeLoads(c, 4.0, Q1, K, false);
+        system.freeSweepDerivative(c, dQ);
+        ASSERT_GT(dQ.norm(), 0.0) << (force ? "force" : "moment");
+        EXPECT_LT((Q1 - Q0 - 2.5 * dQ).norm(), 1e-9 * Q1.norm()) << (force ? "force" : "moment");
+    }
+}
+
 // A spatial model: the ankle's free joint, a calcaneus on a free subtalar joint, a via
 // point and a sphere on a plane, a moment about x and a constant force.
 ModelDescription spatialTree() {
