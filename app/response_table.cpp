@@ -146,6 +146,17 @@ std::string responseCsv(const ResponseTable& t) {
     return out;
 }
 
+void writeJsonNeutralZone(JsonWriter& w, const ResponseTable& t) {
+    // The no-load equilibria about the rest: both ends equal when the rest is unique.
+    w.key("neutral_zone").beginObject();
+    for (const ZoneRange& r : t.neutral_zone) {
+        w.key(r.name);
+        if (t.neutral_zone_bounded) w.beginArray().value(r.lo).value(r.hi).endArray();
+        else w.null();  // unbounded: nothing holds the segment at zero load
+    }
+    w.endObject();
+}
+
 std::string responseJson(const ResponseTable& t, const ModelDescription& model,
                          const std::vector<PlausibilityWarning>& warnings) {
     JsonWriter w;
@@ -169,14 +180,7 @@ std::string responseJson(const ResponseTable& t, const ModelDescription& model,
     }
     w.key("rest");
     writeJsonRow(w, t.columns, t.rest);
-    // The no-load equilibria about the rest: both ends equal when the rest is unique.
-    w.key("neutral_zone").beginObject();
-    for (const ZoneRange& r : t.neutral_zone) {
-        w.key(r.name);
-        if (t.neutral_zone_bounded) w.beginArray().value(r.lo).value(r.hi).endArray();
-        else w.null();  // unbounded: nothing holds the segment at zero load
-    }
-    w.endObject();
+    writeJsonNeutralZone(w, t);
     w.key("points").beginArray();
     for (const auto& row : t.points) writeJsonRow(w, t.columns, row);
     w.endArray();

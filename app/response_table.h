@@ -24,7 +24,7 @@ struct ResponseTable {
     std::vector<std::string> columns;
     std::vector<Cell> rest;
     std::vector<std::vector<Cell>> points;
-    std::vector<ZoneRange> neutral_zone;  // per coordinate, θ as in the theta_deg column
+    std::vector<ZoneRange> neutral_zone;  // per coordinate, named and valued as its column
     bool neutral_zone_bounded = true;     // false: written as null ranges
 };
 
@@ -44,6 +44,8 @@ void appendElementCells(std::vector<Cell>& row, const ElementReport& rep, Elemen
 // the "units" object.
 void writeJsonRow(JsonWriter& w, const std::vector<std::string>& columns, const std::vector<Cell>& row);
 void writeJsonUnits(JsonWriter& w);
+// The table's "neutral_zone" object: {COORDINATE: [lo, hi]}, each null where unbounded.
+void writeJsonNeutralZone(JsonWriter& w, const ResponseTable& table);
 // `warnings`, if any, as a "warnings" list (the key is left out when there are none).
 std::string responseJson(const ResponseTable& table, const ModelDescription& model,
                          const std::vector<PlausibilityWarning>& warnings = {});

@@ -51,8 +51,10 @@ void printFailures(const SweepResult& sweep) {
     }
 }
 
-// The neutral zone: the range of every coordinate over the no-load equilibria.
-void printZone(const NeutralZone& zone) {
+// The neutral zone: the range of every coordinate over the no-load equilibria (a
+// two-body NeutralZone or a tree's TreeZone).
+template <class Zone>
+void printZone(const Zone& zone) {
     if (!zone.bounded) {
         std::printf("neutral zone: unbounded (nothing holds the segment at zero load)\n");
         return;
@@ -141,6 +143,7 @@ int runTreeSolve(const ModelDescription& model, const std::string& out_dir, cons
     const MultibodySystem system(model);
     const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
     printTreeSummary(system, sweep);
+    if (sweep.rest.solved) printZone(sweep.zone);
     const ResponseTable table = treeResponseTable(system, sweep);
     const std::optional<ModelImage> image = figure ? std::optional(drawTreeModel(system, sweep)) : std::nullopt;
     std::vector<double> slack;

@@ -32,7 +32,7 @@ std::vector<Cell> rowFor(const MultibodySystem& system, double sweep, const Tree
     std::vector<Cell> r = {Cell::of(sweep), num(system.response(c) - rest_response)};
     for (int i = 0; i < system.kinematics().coordinateCount(); ++i) r.push_back(num(system.coordinateValue(e.q, i)));
     r.push_back(Cell::of(e.residual));
-    r.push_back(Cell::of(ok ? "newton" : "failed"));
+    r.push_back(Cell::of(!ok ? "failed" : e.minimised ? "energy" : "newton"));
     r.push_back(Cell::of(static_cast<double>(e.iterations)));
     r.push_back(Cell::of(e.min_eigenvalue));
     r.push_back(Cell::of(static_cast<double>(subdivisions)));
@@ -53,6 +53,10 @@ ResponseTable treeResponseTable(const MultibodySystem& system, const TreeSweep& 
     t.rest = rowFor(system, 0.0, sweep.rest, 0, rest_response);
     for (const TreeSweepPoint& p : sweep.points)
         t.points.push_back(rowFor(system, p.sweep, p.equilibrium, p.subdivisions, rest_response));
+    if (sweep.rest.solved) {
+        t.neutral_zone = sweep.zone.ranges;
+        t.neutral_zone_bounded = sweep.zone.bounded;
+    }
     return t;
 }
 
@@ -75,6 +79,7 @@ std::string treeResponseJson(const ResponseTable& t, const MultibodySystem& syst
     writeJsonUnits(w);
     w.key("rest");
     writeJsonRow(w, t.columns, t.rest);
+    writeJsonNeutralZone(w, t);
     w.key("points").beginArray();
     for (const auto& row : t.points) writeJsonRow(w, t.columns, row);
     w.endArray();

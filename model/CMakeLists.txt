@@ -9,6 +9,8 @@ add_library(ankle_model
   multibody_forces.cpp
   multibody_system.cpp
   multibody_statics.cpp
+  tree_zone.cpp
+  tree_rest.cpp
   energy_goal.cpp
   ipopt_application.cpp
   ipopt_dense_nlp.cpp

@@ -135,6 +135,18 @@ void MultibodyForces::evaluate(const Configuration& c, double sweep, MultibodyLo
     if (!constant_force_N_.isZero(0.0)) addForce(loaded_body_, loaded.p_mm, constant_force_N_, c, out, with_stiffness);
 }
 
+void MultibodyForces::measureDerivatives(std::size_t i, const Configuration& c, MultibodyLoads& out) const {
+    const int n = kinematics_.coordinateCount();
+    out.Q.setZero(n);
+    out.K.setZero(n, n);
+    LawValue unit;
+    unit.tension_N = 1;
+    const MultibodyElement& e = elements_[i];
+    if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane)
+        addSpherePlane(e, work_[i], c, out, true, &unit);
+    else addPath(e, work_[i], c, out, true, &unit);
+}
+
 void MultibodyForces::addForce(int body, const Eigen::Vector3d& x, const Eigen::Vector3d& F, const Configuration& c,
                                MultibodyLoads& out, bool with_stiffness) const {
     const std::vector<int>& path = kinematics_.path(body);
@@ -147,7 +159,7 @@ void MultibodyForces::addForce(int body, const Eigen::Vector3d& x, const Eigen::
 }
 
 void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
-                              bool with_stiffness) const {
+                              bool with_stiffness, const LawValue* unit) const {
     const std::size_t np = e.points.size();
     double m = 0;
     std::vector<Eigen::Vector3d>& xs = xs_;
@@ -163,7 +175,7 @@ void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const C
         us[s] = dseg / ls[s];
         m += ls[s];
     }
-    const LawValue v = e.at(m);
+    const LawValue v = unit ? *unit : e.at(m);
     if (v.tension_N == 0 && v.stiffness_N_mm == 0) return;
     // Fixed sizes for an element's usual few coordinates: Eigen unrolls them.
     const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
@@ -228,14 +240,14 @@ void MultibodyForces::scatter(const ElementWork& w, double tension_N, MultibodyL
 }
 
 void MultibodyForces::addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c,
-                                     MultibodyLoads& out, bool with_stiffness) const {
+                                     MultibodyLoads& out, bool with_stiffness, const LawValue* unit) const {
     // m = (x_c − x_p)·n̂, n̂ turning with the plane's body.
     const BodyPoint& centre = e.points[0];
     const BodyPoint& on_plane = e.points[1];
     const Eigen::Vector3d xc = location(centre, c), xp = location(on_plane, c);
     const Eigen::Vector3d normal = c.bodies[on_plane.body].R * e.normal_local;
     const Eigen::Vector3d d = xc - xp;
-    const LawValue v = e.at(d.dot(normal));
+    const LawValue v = unit ? *unit : e.at(d.dot(normal));
     if (v.tension_N == 0 && v.stiffness_N_mm == 0) return;
     Matrix3X& Jc = w.J[0];
     Matrix3X& Jp = w.J[1];

@@ -68,6 +68,10 @@ public:
 
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
+    // Element i's measure's derivatives over every coordinate: out.Q = −∂m/∂q and
+    // out.K = ∂²m/∂q², the forces and stiffness of a unit tension at zero stiffness (what
+    // the neutral zone's constraints m ≤ limit are differentiated by).
+    void measureDerivatives(std::size_t i, const Configuration& c, MultibodyLoads& out) const;
     ElementReport report(const MultibodyElement& e, const Configuration& c) const;
     // A point of the model in the fixed frame.
     Eigen::Vector3d location(const BodyPoint& p, const Configuration& c) const {
@@ -97,13 +101,14 @@ private:
         PathWork<Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
     };
     ElementWork workFor(const MultibodyElement& e) const;
+    // `unit`: the law's value to take in place of the element's own (measureDerivatives()).
     void addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
-                 bool with_stiffness) const;
+                 bool with_stiffness, const LawValue* unit = nullptr) const;
     template <class Work>
     void assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c, const LawValue& v,
                       Work&& b, MultibodyLoads& out, bool with_stiffness) const;
     void addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
-                        bool with_stiffness) const;
+                        bool with_stiffness, const LawValue* unit = nullptr) const;
     // Q −= T ∂m/∂q and K += the element's K, from its coordinates to all.
     void scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const;
     // A force [N] at a point of a body, constant in the fixed frame.

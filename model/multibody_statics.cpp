@@ -9,6 +9,7 @@
 
 #include "model/continuation.h"
 #include "model/newton_control.h"
+#include "model/tree_rest.h"
 
 namespace ankle {
 
@@ -139,7 +140,8 @@ private:
     Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
-// Unstable where the stiffness's symmetric part has a clearly negative eigenvalue.
+}  // namespace
+
 void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
     if (K.size() == 0 || !K.allFinite()) return;
     const Eigen::MatrixXd S = 0.5 * (K + K.transpose());
@@ -151,8 +153,6 @@ void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
         e.reason = FailureReason::Unstable;
     }
 }
-
-}  // namespace
 
 TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& q0, double sweep,
                           const SolverSettings& settings, int max_iterations) {
@@ -190,11 +190,11 @@ TreeEquilibrium step(const MultibodySystem& system, const SolverSettings& settin
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings) {
     TreeSweep out;
-    // The rest may start where nothing is loaded yet: a larger budget than a load step's.
-    // Where the reference itself is an equilibrium (strain-free, nothing loaded) it is the
-    // rest, taken before any step: defined by the model, not by the solver's path, and the
-    // two-body path's rest wherever its neutral zone is a point (the planar ankle's is).
-    out.rest = solveTree(system, system.start(), 0.0, settings, 10 * settings.max_newton_iterations);
+    // The rest by the rest rule where nothing is loaded, else the unique equilibrium
+    // (model/tree_rest.h): defined by the model and its reference, not by a solver's path.
+    TreeRest rest = solveTreeRest(system, settings, system.start(), system.start());
+    out.rest = std::move(rest.equilibrium);
+    out.zone = std::move(rest.zone);
     out.points.resize(load.steps);
     for (int i = 0; i < load.steps; ++i) out.points[i].sweep = load.sweepAt(i);
     if (!out.rest.solved) {

@@ -1,5 +1,5 @@
-// Statics of any tree of bodies (model/multibody_system.h): the rest at no sweep load from
-// the reference configuration, and the sweep by continuation from it, up through the
+// Statics of any tree of bodies (model/multibody_system.h): the rest at no sweep load
+// (model/tree_rest.h), and the sweep by continuation from it, up through the
 // load steps ≥ 0 and down through those < 0, each step from the last solution, halved on
 // failure up to the settings' subdivisions. Each point is Newton's method on the free
 // coordinates' residual with the exact stiffness, damped (Levenberg–Marquardt) where a
@@ -14,6 +14,7 @@
 
 #include "model/multibody_system.h"
 #include "model/statics.h"
+#include "model/tree_zone.h"
 
 namespace ankle {
 
@@ -22,6 +23,7 @@ struct TreeEquilibrium {
     Eigen::VectorXd q;  // every coordinate, the held ones at their values
     double residual = 0;
     int iterations = 0;
+    bool minimised = false;  // found by minimising the energy (model/tree_rest.h), not by Newton
     double min_eigenvalue = 0;
     FailureReason reason = FailureReason::None;
     std::string detail;
@@ -34,7 +36,8 @@ struct TreeSweepPoint {
 };
 
 struct TreeSweep {
-    TreeEquilibrium rest;
+    TreeEquilibrium rest;  // model/tree_rest.h's
+    TreeZone zone;         // about the rest
     std::vector<TreeSweepPoint> points;
     bool complete() const;
 };
@@ -42,6 +45,10 @@ struct TreeSweep {
 // The equilibrium nearest q0 (the held coordinates as in q0) under the sweep's value.
 TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& q0, double sweep,
                           const SolverSettings& settings, int max_iterations);
+
+// Unstable where the stiffness's symmetric part has a clearly negative eigenvalue: e's
+// min_eigenvalue from K, and its verdict where it solved.
+void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e);
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings);
 

@@ -27,30 +27,14 @@ NeutralZone pointZone(const Pose& rest, bool free_joint) {
 
 namespace {
 
-// Z has an interior when some pose keeps every constraint this far inside [mm].
-constexpr double kInteriorDepth_mm = 1e-9;
-
 NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start, BarrierPath path) {
     const bool free_joint = !loads.forces().planar();
     NeutralZone zone = pointZone(found, free_joint);
     ZoneBarrier barrier(loads, start, path);
     const int m = barrier.constraints();
 
-    // Phase I: the smallest s with every h_i ≤ s, far enough to tell an interior from none.
     Pose interior = found;
-    constexpr double kMargin_mm = 1e-3;
-    double s = std::max(0.0, barrier.maxLimit(found)) + kMargin_mm;
-    barrier.setGoal(ZoneBarrier::Goal::PhaseOne);
-    bool has_interior = false;
-    for (double t = m / kMargin_mm; t < 1e16; t *= kGrowth) {
-        if (!barrier.centre(interior, s, t, zone.newton_steps)) break;
-        if (s < 0) {
-            has_interior = true;
-            break;
-        }
-        if (s - m / t > -kInteriorDepth_mm) break;  // the minimax of the h_i is ≥ −depth
-    }
-    if (!has_interior) return zone;
+    if (!findInterior(barrier, interior, barrier.maxLimit(found), zone.newton_steps)) return zone;
 
     zone.exists = true;
     const std::vector<std::string> names = zoneCoordinateNames(free_joint);

@@ -310,12 +310,4 @@ void ZoneBarrier::addPlanarDistance(const Pose& pose, double t, BigVector& g, Bi
     }
 }
 
-bool followPath(const ZoneBarrier& b, Pose& pose, double t0, double gap, int& steps) {
-    double s = 0;
-    for (double t = t0;; t *= kGrowth) {
-        if (!b.centre(pose, s, t, steps)) return false;
-        if (b.constraints() / t < gap) return true;
-    }
-}
-
 }  // namespace ankle

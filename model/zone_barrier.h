@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "model/distance_derivatives.h"
@@ -95,7 +96,35 @@ private:
 constexpr double kGrowth = 100;
 
 // Follows the barrier's central path from weight t0 until m/t < gap; false if a centring
-// stalled (an unbounded goal).
-bool followPath(const ZoneBarrier& b, Pose& pose, double t0, double gap, int& steps);
+// stalled (an unbounded goal). Any barrier with centre(point, s, t, steps) and
+// constraints(): ZoneBarrier's and the tree zone's (model/tree_zone.cpp).
+template <class Barrier, class Point>
+bool followPath(const Barrier& b, Point& point, double t0, double gap, int& steps) {
+    double s = 0;
+    for (double t = t0;; t *= kGrowth) {
+        if (!b.centre(point, s, t, steps)) return false;
+        if (b.constraints() / t < gap) return true;
+    }
+}
+
+// Z has an interior when some point keeps every constraint this far inside [mm].
+constexpr double kInteriorDepth_mm = 1e-9;
+
+// Phase I from `interior`, where the largest constraint is `limit`: the smallest s with
+// every h_i ≤ s, far enough to tell an interior from none. True where it finds one, and
+// `interior` is then inside Z.
+template <class Barrier, class Point>
+bool findInterior(Barrier& b, Point& interior, double limit, int& steps) {
+    const int m = b.constraints();
+    constexpr double kMargin_mm = 1e-3;
+    double s = std::max(0.0, limit) + kMargin_mm;
+    b.setGoal(Barrier::Goal::PhaseOne);
+    for (double t = m / kMargin_mm; t < 1e16; t *= kGrowth) {
+        if (!b.centre(interior, s, t, steps)) return false;
+        if (s < 0) return true;
+        if (s - m / t > -kInteriorDepth_mm) return false;  // the minimax of the h_i is ≥ −depth
+    }
+    return false;
+}
 
 }  // namespace ankle

@@ -222,11 +222,13 @@ std::string summarySection(const StudyDescription& study, const StudySummary& su
         // Not the paper's model: its acceptance has nothing of the paper's to be set against.
         md << "\n**Acceptance:** " << summary.accepted << " of " << summary.candidates << " candidates ("
            << fixed(ours, 1)
-           << " %). The model takes the general statics (Newton from the reference pose, with halved load steps "
-              "where a step fails, to a residual below "
+           << " %). The model takes the general statics: the rest by the two-body path's neutral-zone rest rule in "
+              "the free coordinates where no ligament need be taut, else Newton from the reference pose backed by a "
+              "minimisation of the energy (model/tree_rest.h); the load steps by Newton with halved steps where a "
+              "step fails, to a residual below "
            << param(study.base.solver.tolerance)
-           << "), which have no Assembler or Ipopt fallback and no neutral-zone rest rule: a candidate whose rest or "
-              "load step Newton cannot reach is rejected, and the Rejections section says where and why.\n\n";
+           << ", with no Assembler or Ipopt fallback: a candidate whose rest or load step is not reached is "
+              "rejected, and the Rejections section says where and why.\n\n";
         return md.str();
     }
     md << "\n**Acceptance:** " << summary.accepted << " of " << summary.candidates << " candidates (" << fixed(ours, 1)

@@ -23,7 +23,8 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 
 RestFlexion restFlexion(const VariantOutcome& v) {
     const double rest = jointAngles(v.rest_pose).flexion_deg;
-    if (v.zone.lo.empty()) return {rest, rest, rest};
+    // A tree's response is not a coordinate of its zone: its range there is not bounded.
+    if (v.zone.lo.empty() || v.tree) return {rest, rest, rest};
     return {rest, v.zone.lo[0], v.zone.hi[0]};  // theta_deg comes first
 }
 

@@ -49,6 +49,17 @@ bool everyStepSolved(const std::vector<Point>& points, const Load& load, SweepOf
     return true;
 }
 
+// The zone's ranges in the record's coordinates (both paths give them in that order).
+template <class Zone>
+void keepZone(const Zone& zone, VariantOutcome& out) {
+    out.zone.exists = zone.exists;
+    for (const ZoneRange& r : zone.ranges) {
+        out.zone.lo.push_back(r.lo);
+        out.zone.hi.push_back(r.hi);
+    }
+    out.zone_s = zone.seconds;
+}
+
 }  // namespace
 
 VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, const Pose& start,
@@ -56,12 +67,7 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
     const SweepResult sweep = solveSweep(system, model.load, model.solver, start, EigenvalueReport::WhenUndecided);
     VariantOutcome out;
     out.rest_pose = sweep.rest.pose;
-    out.zone.exists = sweep.zone.exists;
-    for (const ZoneRange& r : sweep.zone.ranges) {
-        out.zone.lo.push_back(r.lo);
-        out.zone.hi.push_back(r.hi);
-    }
-    out.zone_s = sweep.zone.seconds;
+    keepZone(sweep.zone, out);
     out.stats.solves = sweep.solves();
     count(out.stats, sweep.rest);
     for (const SweepPoint& p : sweep.points) {
@@ -102,6 +108,8 @@ VariantOutcome solveTreeVariant(const ModelDescription& model) {
     const MultibodySystem system(model);
     const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
     VariantOutcome out;
+    out.tree = true;
+    keepZone(sweep.zone, out);
     count(out.stats, sweep.rest);
     out.stats.solves = 1;
     for (const TreeSweepPoint& p : sweep.points) {

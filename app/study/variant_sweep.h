@@ -19,7 +19,10 @@ struct VariantOutcome {
     // the ligaments' lengths there; empty unless the rest solved.
     std::vector<double> rest;
     std::vector<double> rest_length_mm;
-    Pose rest_pose;                // the two-body path's rest
+    Pose rest_pose;  // the two-body path's rest
+    // Solved on the general path: rest_pose is unset, and the zone's first range is its
+    // first coordinate's, not the response's.
+    bool tree = false;
     std::vector<double> slack_mm;  // the variant's slack lengths (the evaluator's to fill)
     ZoneBounds zone;               // the neutral zone about the rest, if the rest solved
     double zone_s = 0;             // time spent bounding it
@@ -38,8 +41,8 @@ struct VariantOutcome {
 VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, const Pose& start = Pose{},
                             bool check_plausibility = false);
 
-// The same on the general path: `model`'s slack lengths, its rest from the reference
-// configuration; no neutral zone (the rest is the equilibrium Newton reaches).
+// The same on the general path: `model`'s slack lengths, its rest by the rest rule
+// nearest the reference configuration (model/tree_rest.h), and its neutral zone.
 VariantOutcome solveTreeVariant(const ModelDescription& model);
 
 }  // namespace ankle

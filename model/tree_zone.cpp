@@ -1,0 +1,291 @@
+#include "model/tree_zone.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "model/zone_barrier.h"
+
+namespace ankle {
+namespace {
+
+// The barrier problems over Z in the free coordinates x (plus, for phase I, the bound s
+// on every constraint): f = t·goal − Σ log(a_i), a_i = s − h_i (phase I) or −h_i, with
+// h_i = sign_i·(m_i − limit_i) ≤ 0 in Z.
+class TreeZoneBarrier {
+public:
+    enum class Goal { PhaseOne, Coordinate, Distance };
+
+    TreeZoneBarrier(const MultibodySystem& system, const Eigen::VectorXd& reference)
+        : system_(system), forces_(system.forces()), free_(system.freeCoordinates()) {
+        Configuration c;
+        system.configure(reference, c);
+        for (const MultibodyElement& e : forces_.elements()) {
+            // A ligament's path is taut above its slack; a contact touches where its
+            // penetration is positive, which is linear in the measure (model/force_laws.h).
+            Limit l{1, e.slack_mm};
+            if (e.kind == ElementKind::Contact) {
+                l.limit_mm = e.hertz.gap_mm;
+                l.sign = e.hertz.penetration(e.hertz.gap_mm + 1) > 0 ? 1 : -1;
+            }
+            limits_.push_back(l);
+            for (const BodyPoint& p : e.points)
+                if (!system.kinematics().path(p.body).empty())
+                    moving_.push_back(MovingPoint{p, forces_.location(p, c)});
+        }
+    }
+
+    int constraints() const { return static_cast<int>(limits_.size()); }
+    int dofs() const { return static_cast<int>(free_.size()); }
+
+    double maxLimit(const Eigen::VectorXd& q) const {
+        Configuration c;
+        system_.configure(q, c);
+        double m = -INFINITY;
+        for (std::size_t i = 0; i < limits_.size(); ++i) m = std::max(m, h(i, c));
+        return m;
+    }
+
+    void setGoal(Goal goal, int coordinate = 0, double sign = 1) {
+        goal_ = goal;
+        coordinate_ = coordinate;
+        sign_ = sign;
+    }
+
+    // Centres the barrier at weight t from (q, s); false where Newton stalls or the goal
+    // runs off (an unbounded set).
+    bool centre(Eigen::VectorXd& q, double& s, double t, int& steps) const {
+        const int n = dofs() + (goal_ == Goal::PhaseOne ? 1 : 0);
+        Eigen::VectorXd g(n), step(n);
+        Eigen::MatrixXd H(n, n);
+        for (int it = 0; it < 200; ++it) {
+            double f = 0;
+            if (!evaluate(q, s, t, f, &g, &H)) return false;
+            ++steps;
+            bool found = false;
+            double lambda = 0;
+            for (int tries = 0; tries < 30 && !found; ++tries) {
+                Eigen::MatrixXd A = H;
+                A.diagonal().array() += lambda;
+                const Eigen::LLT<Eigen::MatrixXd> llt(A);
+                if (llt.info() == Eigen::Success) {
+                    step = -llt.solve(g);
+                    found = step.allFinite() && g.dot(step) < 0;
+                }
+                if (!found)
+                    lambda = lambda == 0 ? 1e-12 * std::max(1.0, H.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
+            }
+            if (!found) return false;
+            const double decrement = -g.dot(step);
+            // Centred: the Newton decrement (scale-free for a barrier) is small, or below
+            // what f, which grows with t, can resolve.
+            if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
+            bool accepted = false;
+            for (double a = 1; a > 1e-14; a *= 0.5) {
+                const Eigen::VectorXd p = displaced(q, a * step);
+                const double trial_s = goal_ == Goal::PhaseOne ? s + a * step[dofs()] : s;
+                double trial_f = 0;
+                if (evaluate(p, trial_s, t, trial_f, nullptr, nullptr) && trial_f <= f - 1e-4 * a * decrement) {
+                    q = p;
+                    s = trial_s;
+                    accepted = true;
+                    break;
+                }
+            }
+            if (!accepted) return decrement < 1e-8;  // at roundoff: as centred as it gets
+            if (q.cwiseAbs().maxCoeff() > kFar) return false;
+        }
+        return false;
+    }
+
+private:
+    struct Limit {
+        double sign = 1, limit_mm = 0;
+    };
+    struct MovingPoint {
+        BodyPoint point;
+        Eigen::Vector3d reference_mm;
+    };
+    // A coordinate beyond this [rad, mm] has left any joint's range: the goal is unbounded.
+    static constexpr double kFar = 1e4;
+
+    double h(std::size_t i, const Configuration& c) const {
+        return limits_[i].sign * (forces_.measure(forces_.elements()[i], c) - limits_[i].limit_mm);
+    }
+
+    Eigen::VectorXd displaced(const Eigen::VectorXd& q, const Eigen::VectorXd& step) const {
+        Eigen::VectorXd out = q;
+        for (std::size_t k = 0; k < free_.size(); ++k) out[free_[k]] += step[static_cast<Eigen::Index>(k)];
+        return out;
+    }
+
+    double goal(const Eigen::VectorXd& q, const Configuration& c, double s) const {
+        switch (goal_) {
+            case Goal::PhaseOne: return s;
+            case Goal::Coordinate: return sign_ * q[free_[coordinate_]];
+            case Goal::Distance: {
+                double sum = 0;
+                for (const MovingPoint& p : moving_)
+                    sum += (forces_.location(p.point, c) - p.reference_mm).squaredNorm();
+                return sum;
+            }
+        }
+        return 0;
+    }
+
+    // From all coordinates' derivatives to the free ones'.
+    void addFree(const Eigen::VectorXd& g_all, const Eigen::MatrixXd& H_all, double weight, Eigen::VectorXd& g,
+                 Eigen::MatrixXd& H) const {
+        for (int j = 0; j < dofs(); ++j) g[j] += weight * g_all[free_[j]];
+        addFreeHessian(H_all, weight, H);
+    }
+
+    void addFreeHessian(const Eigen::MatrixXd& H_all, double weight, Eigen::MatrixXd& H) const {
+        const int m = dofs();
+        for (int j = 0; j < m; ++j)
+            for (int i = 0; i < m; ++i) H(i, j) += weight * H_all(free_[i], free_[j]);
+    }
+
+    // The distance's gradient 2 Σ Jᵀd and Hessian 2 Σ (JᵀJ + d·∂²x), weighted by t.
+    void addDistance(const Configuration& c, double t, Eigen::VectorXd& g, Eigen::MatrixXd& H) const {
+        const int n = system_.kinematics().coordinateCount();
+        Eigen::VectorXd g_all = Eigen::VectorXd::Zero(n);
+        Eigen::MatrixXd H_all = Eigen::MatrixXd::Zero(n, n);
+        Matrix3X J(3, n);
+        for (const MovingPoint& p : moving_) {
+            const Eigen::Vector3d x = forces_.location(p.point, c);
+            const Eigen::Vector3d d = x - p.reference_mm;
+            const std::vector<int>& path = system_.kinematics().path(p.point.body);
+            J.setZero();
+            system_.kinematics().jacobian(c, p.point.body, x, false, path, J);
+            g_all.noalias() += 2 * J.transpose() * d;
+            H_all.noalias() += 2 * J.transpose() * J;
+            system_.kinematics().addCurvature(c, p.point.body, J, 2 * d, path, H_all);
+        }
+        addFree(g_all, H_all, t, g, H);
+    }
+
+    bool evaluate(const Eigen::VectorXd& q, double s, double t, double& f, Eigen::VectorXd* g,
+                  Eigen::MatrixXd* H) const {
+        const bool phase_one = goal_ == Goal::PhaseOne;
+        const int m = dofs();
+        Configuration c;
+        system_.configure(q, c);
+        f = t * goal(q, c, s);
+        if (g) {
+            g->setZero();
+            H->setZero();
+        }
+        double g_s = 0, h_ss = 0;
+        Eigen::VectorXd h_xs = Eigen::VectorXd::Zero(m), dh(m);
+        for (std::size_t i = 0; i < limits_.size(); ++i) {
+            const double a = (phase_one ? s : 0) - h(i, c);
+            if (!(a > 0)) return false;
+            f -= std::log(a);
+            if (!g) continue;
+            // ∇h = sign ∇m = −sign Q_unit; −log a has gradient ∇h/a and Hessian
+            // ∇h∇hᵀ/a² + ∇²h/a.
+            forces_.measureDerivatives(i, c, unit_);
+            const double sign = limits_[i].sign, inv_a = 1 / a;
+            for (int k = 0; k < m; ++k) dh[k] = -sign * unit_.Q[free_[k]];
+            addFreeHessian(unit_.K, sign * inv_a, *H);
+            g->head(m) += inv_a * dh;
+            H->topLeftCorner(m, m).noalias() += (inv_a * inv_a) * dh * dh.transpose();
+            if (phase_one) {
+                g_s -= inv_a;
+                h_xs -= (inv_a * inv_a) * dh;
+                h_ss += inv_a * inv_a;
+            }
+        }
+        if (!std::isfinite(f)) return false;
+        if (!g) return true;
+        switch (goal_) {
+            case Goal::PhaseOne:
+                (*g)[m] = g_s + t;
+                H->col(m).head(m) = h_xs;
+                H->row(m).head(m) = h_xs.transpose();
+                (*H)(m, m) = h_ss;
+                break;
+            case Goal::Coordinate: (*g)[coordinate_] += t * sign_; break;
+            case Goal::Distance: addDistance(c, t, *g, *H); break;
+        }
+        return g->allFinite() && H->allFinite();
+    }
+
+    const MultibodySystem& system_;
+    const MultibodyForces& forces_;
+    const std::vector<int>& free_;
+    std::vector<Limit> limits_;
+    std::vector<MovingPoint> moving_;
+    Goal goal_ = Goal::PhaseOne;
+    int coordinate_ = 0;
+    double sign_ = 1;
+    mutable MultibodyLoads unit_;
+};
+
+TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
+    TreeZone zone = treePointZone(system, from);
+    TreeZoneBarrier barrier(system, reference);
+    const int m = barrier.constraints();
+    if (m == 0) return zone;
+
+    Eigen::VectorXd interior = from;
+    if (!findInterior(barrier, interior, barrier.maxLimit(from), zone.newton_steps)) return zone;
+
+    zone.exists = true;
+    zone.rest = interior;
+    const std::vector<int>& free = system.freeCoordinates();
+    for (int k = 0; k < barrier.dofs(); ++k) {
+        ZoneRange& r = zone.ranges[free[k]];
+        for (const double sign : {1.0, -1.0}) {
+            Eigen::VectorXd q = interior;
+            barrier.setGoal(TreeZoneBarrier::Goal::Coordinate, k, sign);
+            if (!followPath(barrier, q, m / 1.0, 1e-8, zone.newton_steps)) zone.bounded = false;
+            (sign > 0 ? r.lo : r.hi) = system.coordinateValue(q, free[k]);
+        }
+    }
+    // The rest rule: the reference if it is in Z, else the configuration of Z nearest it.
+    if (barrier.maxLimit(reference) <= 0) {
+        zone.rest = reference;
+    } else {
+        Eigen::VectorXd q = interior;
+        barrier.setGoal(TreeZoneBarrier::Goal::Distance);
+        if (followPath(barrier, q, m / 1.0, 1e-11, zone.newton_steps)) zone.rest = q;
+        else zone.bounded = false;
+    }
+    // The held coordinates' ranges are their values.
+    for (int i = 0; i < system.kinematics().coordinateCount(); ++i)
+        if (std::find(free.begin(), free.end(), i) == free.end())
+            zone.ranges[i].lo = zone.ranges[i].hi = system.coordinateValue(zone.rest, i);
+    return zone;
+}
+
+}  // namespace
+
+TreeZone treePointZone(const MultibodySystem& system, const Eigen::VectorXd& q) {
+    TreeZone z;
+    z.rest = q;
+    const std::vector<std::string> names = system.coordinateColumns();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const double v = system.coordinateValue(q, static_cast<int>(i));
+        ZoneRange r;
+        r.name = names[i];
+        r.lo = r.hi = v;
+        z.ranges.push_back(r);
+    }
+    return z;
+}
+
+double treeZoneMaxLimit(const MultibodySystem& system, const Eigen::VectorXd& q) {
+    return TreeZoneBarrier(system, q).maxLimit(q);
+}
+
+TreeZone treeNeutralZone(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
+    const auto t0 = std::chrono::steady_clock::now();
+    TreeZone zone = bound(system, reference, from);
+    zone.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return zone;
+}
+
+}  // namespace ankle

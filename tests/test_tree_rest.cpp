@@ -1,0 +1,162 @@
+// The rest of a tree of bodies (model/tree_rest.h, model/tree_zone.h): a neutral zone
+// that is a known box gives its ranges and the rest rule's pose in closed form, an
+// unloaded reference is certified where it is, the strain-free knee solves at every load
+// step, and the rest does not depend on where its solvers start.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "model/multibody_statics.h"
+#include "model/tree_rest.h"
+#include "xml/model_reader.h"
+
+namespace ankle {
+namespace {
+
+// A slider on a planar joint, its rotation held, with a sphere of radius 1 mm at its
+// origin between four planes of the fixed body: x = 4 and 16, y = -3 and 3 (normals
+// inward), and one long slack tether. The sphere touches no plane exactly where its
+// centre is in [5, 15] × [-2, 2]: the neutral zone is that box, whose nearest point to
+// the reference (the origin) is (5, 0).
+const char* const kBoxModel = R"(<?xml version="1.0"?>
+<ankle_model name="box" version="1">
+  <units length="mm" force="N" moment="N*m" modulus="MPa"/>
+  <bodies>
+    <body name="ground" fixed="true"/>
+    <body name="slider"/>
+  </bodies>
+  <joint name="slide" type="planar" parent="ground" child="slider"/>
+  <ligaments>
+    <ligament name="tether" A="10" B="40" slack_length="200">
+      <origin body="ground" x="0" y="100" z="0"/>
+      <insertion body="slider" x="0" y="0" z="0"/>
+    </ligament>
+  </ligaments>
+  <contacts>
+    <contact name="left">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="ground" x="4" y="0" z="0" normal_x="1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="right">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="ground" x="16" y="0" z="0" normal_x="-1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="bottom">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="ground" x="0" y="-3" z="0" normal_x="0" normal_y="1" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="top">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="ground" x="0" y="3" z="0" normal_x="0" normal_y="-1" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+  </contacts>
+  <load body="slider" force_min="-10" force_max="10" steps="5" axis_x="0" axis_y="1" axis_z="0">
+    <hold coordinate="theta" value="0"/>
+  </load>
+</ankle_model>
+)";
+
+std::string fileText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The Lachman knee with every bundle's reference strain 0: slack at the reference pose,
+// most of them taut once the flexion is held at 25 degrees.
+ModelDescription strainFreeKnee() {
+    const std::string xml = fileText(std::string(ANKLE_SOURCE_DIR) + "/xml/knee_lachman.xml");
+    const std::string zero =
+        std::regex_replace(xml, std::regex("reference_strain=\"[-0-9.]+\""), "reference_strain=\"0\"");
+    EXPECT_NE(zero, xml);
+    return readModelString(zero, "knee_lachman.xml, every reference_strain 0");
+}
+
+const ZoneRange& rangeOf(const TreeZone& zone, const std::string& name) {
+    for (const ZoneRange& r : zone.ranges)
+        if (r.name == name) return r;
+    throw std::runtime_error("no range " + name);
+}
+
+TEST(TreeRest, BoxZoneRangesAndTheRestRuleAreTheClosedForm) {
+    const ModelDescription model = readModelString(kBoxModel, "box");
+    const MultibodySystem system(model);
+    const TreeRest rest = solveTreeRest(system, model.solver, system.start(), system.start());
+    ASSERT_TRUE(rest.equilibrium.solved);
+    ASSERT_TRUE(rest.zone.exists);
+    ASSERT_TRUE(rest.zone.bounded);
+    EXPECT_NEAR(rangeOf(rest.zone, "x_mm").lo, 5, 1e-6);
+    EXPECT_NEAR(rangeOf(rest.zone, "x_mm").hi, 15, 1e-6);
+    EXPECT_NEAR(rangeOf(rest.zone, "y_mm").lo, -2, 1e-6);
+    EXPECT_NEAR(rangeOf(rest.zone, "y_mm").hi, 2, 1e-6);
+    // The held rotation keeps its value.
+    EXPECT_EQ(rangeOf(rest.zone, "theta_deg").lo, 0);
+    EXPECT_EQ(rangeOf(rest.zone, "theta_deg").hi, 0);
+    // The rest rule: the box's point nearest the reference, where nothing is loaded.
+    const Eigen::VectorXd& q = rest.equilibrium.q;
+    EXPECT_NEAR(system.coordinateValue(q, 1), 5, 1e-6);
+    EXPECT_NEAR(system.coordinateValue(q, 2), 0, 1e-6);
+    EXPECT_EQ(system.coordinateValue(q, 0), 0);
+    EXPECT_LT(rest.equilibrium.residual, 1e-8);
+}
+
+TEST(TreeRest, AnUnloadedReferenceIsCertifiedWhereItIs) {
+    // The reference inside the box: it is the rest, exactly, with nothing loaded.
+    const ModelDescription model = readModelString(kBoxModel, "box");
+    const MultibodySystem system(model);
+    Eigen::VectorXd inside = system.start();
+    inside[1] = 7;
+    inside[2] = 1;
+    const TreeRest rest = solveTreeRest(system, model.solver, inside, system.start());
+    ASSERT_TRUE(rest.equilibrium.solved);
+    EXPECT_EQ(rest.equilibrium.q, inside);
+    EXPECT_EQ(rest.equilibrium.residual, 0);
+    EXPECT_EQ(rest.equilibrium.min_eigenvalue, 0);
+}
+
+TEST(TreeRest, TheBoxRestIsTheSameFromAnyStart) {
+    const ModelDescription model = readModelString(kBoxModel, "box");
+    const MultibodySystem system(model);
+    Eigen::VectorXd from = system.start();
+    from[1] = 30;
+    from[2] = -8;
+    const TreeRest a = solveTreeRest(system, model.solver, system.start(), system.start());
+    const TreeRest b = solveTreeRest(system, model.solver, system.start(), from);
+    ASSERT_TRUE(a.equilibrium.solved && b.equilibrium.solved);
+    EXPECT_LT((a.equilibrium.q - b.equilibrium.q).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(TreeRest, TheStrainFreeKneeSolvesAtEveryStep) {
+    const ModelDescription model = strainFreeKnee();
+    const MultibodySystem system(model);
+    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
+    ASSERT_TRUE(sweep.rest.solved) << reasonName(sweep.rest.reason) << ": " << sweep.rest.detail;
+    EXPECT_LT(sweep.rest.residual, model.solver.tolerance);
+    EXPECT_GE(sweep.rest.min_eigenvalue, 0);
+    for (const TreeSweepPoint& p : sweep.points)
+        EXPECT_TRUE(p.equilibrium.solved) << "F = " << p.sweep << " N: " << reasonName(p.equilibrium.reason);
+    // The flexion stays held.
+    EXPECT_DOUBLE_EQ(system.coordinateValue(sweep.rest.q, 0), -25);
+}
+
+TEST(TreeRest, TheStrainFreeKneeRestIsTheSameFromAnyStart) {
+    const ModelDescription model = strainFreeKnee();
+    const MultibodySystem system(model);
+    // The tibia started 2 mm anterior, 1 mm distal and turned 5 degrees internally.
+    Eigen::VectorXd from = system.start();
+    from[2] += 5 * M_PI / 180;
+    from[3] += 2;
+    from[4] -= 1;
+    const TreeRest a = solveTreeRest(system, model.solver, system.start(), system.start());
+    const TreeRest b = solveTreeRest(system, model.solver, system.start(), from);
+    ASSERT_TRUE(a.equilibrium.solved);
+    ASSERT_TRUE(b.equilibrium.solved);
+    EXPECT_FALSE(a.zone.exists);
+    EXPECT_LT((a.equilibrium.q - b.equilibrium.q).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+}  // namespace
+}  // namespace ankle
