@@ -11,11 +11,13 @@
 #include "app/curve_csv.h"
 #include "app/model_source.h"
 #include "app/response_table.h"
+#include "app/tree_response.h"
 #include "description/input_error.h"
 #include "description/validate.h"
 #include "model/ankle_system.h"
 #include "model/calibration.h"
 #include "model/load_sweep.h"
+#include "model/multibody_statics.h"
 #include "xml/model_writer.h"
 
 namespace ankle {
@@ -30,10 +32,10 @@ struct CalibrateOptions {
     int max_iterations = CalibrationSettings{}.max_iterations;
 };
 
-void printResult(const CalibrationResult& r) {
-    std::printf("calibration: %s after %d Ipopt iterations (%d start%s, %d sweeps); RMS %.3e deg over %d points\n",
+void printResult(const CalibrationResult& r, const CalibrationData& data) {
+    std::printf("calibration: %s after %d Ipopt iterations (%d start%s, %d sweeps); RMS %.3e %s over %d points\n",
                 r.converged ? "converged" : "NOT converged", r.iterations, r.starts_tried,
-                r.starts_tried == 1 ? "" : "s", r.sweeps, r.rms_deg, r.observations);
+                r.starts_tried == 1 ? "" : "s", r.sweeps, r.rms_deg, data.unit.c_str(), r.observations);
     std::printf("%-10s %-8s %14s %14s %12s %s\n", "ligament", "param", "start", "fitted", "std. error", "");
     for (const CalibratedParameter& p : r.parameters)
         std::printf("%-10s %-8s %14.6f %14.6f %12.3e %s%s\n", p.ligament.c_str(), p.name.c_str(), p.start, p.value,
@@ -41,6 +43,16 @@ void printResult(const CalibrationResult& r) {
     std::printf("condition number of J'J: %.4e (parameters relative to their starts: %.4e)\n", r.condition_number,
                 r.relative_condition_number);
     std::printf("%s\n", r.identifiability.c_str());
+}
+
+// The fitted model's response.csv, as `ankle solve` writes it for the model's statics.
+std::string fittedResponseCsv(const ModelDescription& model) {
+    if (!fitsTwoBodyPath(model)) {
+        const MultibodySystem system(model);
+        return responseCsv(treeResponseTable(system, solveTreeSweep(system, model.load, model.solver)));
+    }
+    AnkleSystem system(model);
+    return responseCsv(responseTable(system, solveSweep(system, model.load, model.solver)));
 }
 
 std::vector<std::string> calibrationOutputs(const std::string& dir) {
@@ -73,10 +85,6 @@ int runCalibrate(const CalibrateOptions& o) {
         refuseReplacingInput(calibrationOutputs(o.out_dir), curve, "input curve", "--out");
     refuseReplacingInput(calibrationOutputs(o.out_dir), o.model_path, "input model", "--out");
     const ModelDescription model = loadModel(o.model_path);  // throws InputError before any output
-    if (!fitsTwoBodyPath(model))
-        throw InputError(model.source_file, 0,
-                         "the model needs the general statics (several bodies, via points, planes, a force sweep or "
-                         "a hold): calibration takes two-body models only");
     std::vector<FitParameter> parameters;
     try {
         parameters = parseFitParameters(model, o.fit_list);
@@ -86,7 +94,7 @@ int runCalibrate(const CalibrateOptions& o) {
     const CalibrationData data = readCurves(o, model);
     int observations = 0;
     for (const CurveObservation& c : data.observations)
-        observations += !(c.angle == CurveAngle::Flexion && c.moment_Nm == 0 && !data.curves[c.curve].free_offset);
+        observations += !(measuredFromRest(c.angle) && c.moment_Nm == 0 && !data.curves[c.curve].free_offset);
     int offsets = 0;
     for (const MeasuredCurve& c : data.curves) offsets += c.free_offset ? static_cast<int>(c.angles.size()) : 0;
     const int unknowns = static_cast<int>(parameters.size()) + offsets;
@@ -100,14 +108,13 @@ int runCalibrate(const CalibrateOptions& o) {
     settings.max_iterations = o.max_iterations;
     CalibrationResult r = calibrate(model, data, parameters, settings);
     r.model.name = model.name + " (calibrated to " + curveList(data) + ")";
-    printResult(r);
+    printResult(r, data);
 
-    AnkleSystem system(r.model);
-    const SweepResult sweep = solveSweep(system, r.model.load, r.model.solver);
+    const std::string response = fittedResponseCsv(r.model);
     makeDirectories(o.out_dir);
     const std::vector<std::string> outputs = calibrationOutputs(o.out_dir);
     writeFileAtomically(outputs[0], writeModelString(r.model));
-    writeFileAtomically(outputs[1], responseCsv(responseTable(system, sweep)));
+    writeFileAtomically(outputs[1], response);
     writeFileAtomically(outputs[2], calibrationJson(r, model, data, o.fit_list, settings));
     std::printf("wrote %s/calibrated.xml, %s/response.csv and %s/calibration.json\n", o.out_dir.c_str(),
                 o.out_dir.c_str(), o.out_dir.c_str());
@@ -131,8 +138,11 @@ void addCalibrateCommand(CLI::App& app, CommandResult& result) {
     cmd->add_option("--curve", o->curve_paths,
                     "A measured curve (repeat for several: specimens or directions): CSV with the header columns "
                     "moment_Nm and dtheta_deg (for a free joint also or instead inversion_deg, "
-                    "internal_rotation_deg), optionally sd_deg or weight; other columns ignored, so ankle solve's "
-                    "response.csv reads as one. Moments anywhere in the model's load range")
+                    "internal_rotation_deg), optionally sd_deg or weight; for a model of the general statics its "
+                    "sweep and response (force_N and displacement_mm for a force sweep; moment_Nm and dtheta_deg, "
+                    "dinversion_deg or dinternal_rotation_deg), optionally sd_mm or sd_deg or weight; other "
+                    "columns ignored, so ankle solve's response.csv reads as one. Points anywhere in the model's "
+                    "load range")
         ->required();
     cmd->add_flag("--free-offset", o->free_offset,
                   "Each curve's zero is fitted (an offset per column), not assumed at the model's rest: for a lab's "

@@ -28,6 +28,16 @@ void writeMatrix(JsonWriter& w, const char* values_key, const Eigen::VectorXd& v
     w.endArray();
 }
 
+// A curve's column: a two-body model's angle, or the tree model's response.
+std::string columnOf(CurveAngle a, const CalibrationData& data) {
+    return a == CurveAngle::Response ? data.response_column : curveColumn(a);
+}
+
+// A key in the curves' unit ("rms_deg", "rms_mm"): a two-body model's are in deg.
+std::string unitKey(const std::string& name, const CalibrationData& data, const char* suffix = "") {
+    return name + "_" + data.unit + suffix;
+}
+
 void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationResult& r) {
     w.key("curves").beginArray();
     for (size_t c = 0; c < data.curves.size(); ++c) {
@@ -35,7 +45,7 @@ void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationRe
         w.beginObject();
         w.field("file", curve.name);
         w.key("columns").beginArray();
-        for (CurveAngle a : curve.angles) w.value(curveColumn(a));
+        for (CurveAngle a : curve.angles) w.value(columnOf(a, data));
         w.endArray();
         w.field("weights", weightsName(curve.weights));
         w.field("free_offset", curve.free_offset);
@@ -43,9 +53,9 @@ void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationRe
         for (const CalibratedOffset& o : r.offsets) {
             if (o.curve != static_cast<int>(c)) continue;
             w.beginObject();
-            w.field("column", curveColumn(o.angle));
-            w.field("value_deg", o.value_deg);
-            w.field("standard_error_deg", o.standard_error_deg);
+            w.field("column", columnOf(o.angle, data));
+            w.field(unitKey("value", data), o.value_deg);
+            w.field(unitKey("standard_error", data), o.standard_error_deg);
             w.endObject();
         }
         w.endArray();
@@ -58,18 +68,18 @@ void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationRe
         w.beginObject();
         w.field("curve", o.curve);
         w.field("line", o.line);
-        w.field("column", curveColumn(o.angle));
-        w.field("moment_Nm", o.moment_Nm);
+        w.field("column", columnOf(o.angle, data));
+        w.field(data.sweep_column, o.moment_Nm);
         w.field("weight", o.weight);
-        w.field("target_deg", o.value_deg);
-        w.field("fitted_deg", r.fitted_deg[k]);
-        w.field("residual_deg", r.observed_residual_deg[k]);
+        w.field(unitKey("target", data), o.value_deg);
+        w.field(unitKey("fitted", data), r.fitted_deg[k]);
+        w.field(unitKey("residual", data), r.observed_residual_deg[k]);
         w.endObject();
     }
     w.endArray();
 }
 
-void writeParameters(JsonWriter& w, const CalibrationResult& r) {
+void writeParameters(JsonWriter& w, const CalibrationResult& r, const CalibrationData& data) {
     w.key("parameters").beginArray();
     for (const CalibratedParameter& p : r.parameters) {
         w.beginObject();
@@ -81,7 +91,7 @@ void writeParameters(JsonWriter& w, const CalibrationResult& r) {
         w.key("bounds").beginArray().value(p.lower).value(p.upper).endArray();
         w.field("at_bound", p.value <= p.lower || p.value >= p.upper);
         w.field("standard_error", p.standard_error);
-        w.field("standard_error_per_deg", p.standard_error_per_deg);
+        w.field(unitKey("standard_error_per", data), p.standard_error_per_deg);
         w.field("identifiable", p.identifiable);
         w.field("identifiability", p.identifiability);
         w.endObject();
@@ -107,20 +117,20 @@ std::string calibrationJson(const CalibrationResult& r, const ModelDescription& 
     w.field("best_start", r.best_start);
     w.field("sweeps", r.sweeps);
     w.field("observations", r.observations);
-    w.field("ssr_deg2", r.ssr_deg2);
+    w.field(unitKey("ssr", data, "2"), r.ssr_deg2);
     w.field("weighted_ssr", r.weighted_ssr);
-    w.field("rms_deg", r.rms_deg);
+    w.field(unitKey("rms", data), r.rms_deg);
     w.key("steps").beginArray();
     for (size_t k = 0; k < r.target.size(); ++k) {
         w.beginObject();
-        w.field("moment_Nm", r.target[k].moment_Nm);
-        w.field("target_deg", r.target[k].dtheta_deg);
-        w.field("fitted_deg", r.fitted_dtheta_deg[k]);
-        w.field("residual_deg", r.residual_deg[k]);
+        w.field(data.sweep_column, r.target[k].moment_Nm);
+        w.field(unitKey("target", data), r.target[k].dtheta_deg);
+        w.field(unitKey("fitted", data), r.fitted_dtheta_deg[k]);
+        w.field(unitKey("residual", data), r.residual_deg[k]);
         w.endObject();
     }
     w.endArray();
-    writeParameters(w, r);
+    writeParameters(w, r, data);
     w.field("identifiability", r.identifiability);
     w.key("fisher").beginObject();
     w.field("condition_number", r.condition_number);
@@ -133,11 +143,11 @@ std::string calibrationJson(const CalibrationResult& r, const ModelDescription& 
     w.key("slack_bounds_factor").beginArray().value(s.slack_lower_factor).value(s.slack_upper_factor).endArray();
     w.key("law_bounds_factor").beginArray().value(s.law_lower_factor).value(s.law_upper_factor).endArray();
     w.field("max_starts", s.max_starts);
-    w.field("good_fit_rms_deg", s.good_fit_rms_deg);
+    w.field(unitKey("good_fit_rms", data), s.good_fit_rms_deg);
     w.field("max_iterations", s.max_iterations);
     w.field("tolerance", s.tolerance);
     w.field("max_relative_standard_error", s.max_relative_standard_error);
-    w.field("max_offset_deg", s.max_offset_deg);
+    w.field(unitKey("max_offset", data), s.max_offset_deg);
     w.endObject();
     w.endObject();
     return w.str() + "\n";

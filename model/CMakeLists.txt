@@ -24,6 +24,7 @@ add_library(ankle_model
   rest_strain.cpp
   calibration_parameters.cpp
   calibration_curve_model.cpp
+  calibration_tree_curve_model.cpp
   calibration_nlp.cpp
   calibration_statistics.cpp
   calibration.cpp

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 
+#include "description/response_quantity.h"
+#include "description/validate.h"
 #include "model/calibration_curve_model.h"
 #include "model/calibration_nlp.h"
 #include "model/calibration_parameters.h"
@@ -52,7 +55,7 @@ FitProblem fitProblem(const ModelDescription& model, const CalibrationData& data
         f.variance_known = f.variance_known && c.weights == CurveWeights::StandardDeviation;
     }
     // One offset per curve and angle, in the order of the curves, then of their angles.
-    std::vector<std::vector<int>> offset_index(data.curves.size(), std::vector<int>(3, -1));
+    std::vector<std::vector<int>> offset_index(data.curves.size(), std::vector<int>(kCurveAngles, -1));
     for (size_t c = 0; c < data.curves.size(); ++c)
         if (data.curves[c].free_offset)
             for (CurveAngle a : data.curves[c].angles) {
@@ -66,9 +69,9 @@ FitProblem fitProblem(const ModelDescription& model, const CalibrationData& data
         if (!(o.weight > 0) || !std::isfinite(o.weight))
             throw std::invalid_argument("a weight must be a positive number");
         const int step = loadStepOf(model.load, o.moment_Nm);
-        if (step >= 0) o.moment_Nm = model.load.momentAt(step);
+        if (step >= 0) o.moment_Nm = model.load.sweepAt(step);
         const int offset = offset_index[o.curve][static_cast<int>(o.angle)];
-        const bool informs = !(o.angle == CurveAngle::Flexion && o.moment_Nm == 0 && offset < 0);
+        const bool informs = !(measuredFromRest(o.angle) && o.moment_Nm == 0 && offset < 0);
         f.informative.push_back(informs);
         f.informing += informs;
         f.residuals.target.push_back(o.value_deg);
@@ -94,12 +97,14 @@ std::string explain(Ipopt::ApplicationReturnStatus status, bool converged, const
 
 }  // namespace
 
-int loadStepOf(const Load& load, double moment_Nm) {
-    if (!std::isfinite(moment_Nm)) return -1;
+int loadStepOf(const Load& load, double sweep) {
+    if (!std::isfinite(sweep)) return -1;
     for (int i = 0; i < load.steps; ++i)
-        if (std::abs(load.momentAt(i) - moment_Nm) <= kMomentTolerance_Nm) return i;
+        if (std::abs(load.sweepAt(i) - sweep) <= kMomentTolerance_Nm) return i;
     return -1;
 }
+
+bool measuredFromRest(CurveAngle angle) { return angle == CurveAngle::Flexion || angle == CurveAngle::Response; }
 
 CalibrationData flexionCurve(const std::vector<CurvePoint>& curve, const std::string& name) {
     CalibrationData data;
@@ -117,12 +122,12 @@ CurveSensitivity curveSensitivity(const ModelDescription& model, const std::vect
                                   CurveAngle angle) {
     std::vector<CurveQuery> queries;
     for (double M : moments_Nm) queries.push_back({M, angle});
-    CurveModel curve(explicitSlack(model), parameters, queries);
+    const std::unique_ptr<CurveModel> curve = makeCurveModel(explicitSlack(model), parameters, queries);
     CurveSensitivity out;
-    curve.apply(values);
-    if (!curve.solve()) return out;
-    out.dtheta_deg = curve.values();
-    out.solved = curve.jacobian(out.jacobian, out.rest_by_rule);
+    curve->apply(values);
+    if (!curve->solve()) return out;
+    out.dtheta_deg = curve->values();
+    out.solved = curve->jacobian(out.jacobian, out.rest_by_rule);
     return out;
 }
 
@@ -140,7 +145,8 @@ public:
           settings_(settings),
           np_(static_cast<int>(parameters.size())),
           nx_(np_ + problem.residuals.offsets),
-          curve_(base, parameters, queriesOf(problem)) {
+          curve_ptr_(makeCurveModel(base, parameters, queriesOf(problem))),
+          curve_(*curve_ptr_) {
         // The box: the parameters' and the offsets'.
         start_.assign(nx_, 0.0);
         lower_.resize(nx_);
@@ -173,7 +179,8 @@ private:
     const std::vector<FitParameter>& parameters_;
     const CalibrationSettings& settings_;
     int np_, nx_;
-    CurveModel curve_;
+    std::unique_ptr<CurveModel> curve_ptr_;
+    CurveModel& curve_;
     std::vector<double> start_, lower_, upper_;
     double best_ssr_ = std::numeric_limits<double>::infinity();
     std::vector<double> best_x_;
@@ -301,7 +308,7 @@ void Fit::residuals(CalibrationResult& out) const {
         const CurveObservation& o = problem_.observations[k];
         const double r = out.fitted_deg[k] - o.value_deg;
         out.observed_residual_deg[k] = r;
-        if (o.angle == CurveAngle::Flexion) {
+        if (measuredFromRest(o.angle)) {
             out.target.push_back({o.moment_Nm, o.value_deg});
             out.fitted_dtheta_deg.push_back(out.fitted_deg[k]);
             out.residual_deg.push_back(r);
@@ -370,9 +377,22 @@ CalibrationResult calibrate(const ModelDescription& model, const CalibrationData
     return out;
 }
 
+CalibrationData responseCurve(const ModelDescription& model, const std::vector<CurvePoint>& curve,
+                              const std::string& name) {
+    if (fitsTwoBodyPath(model)) return flexionCurve(curve, name);
+    CalibrationData data = flexionCurve(curve, name);
+    data.curves[0].angles = {CurveAngle::Response};
+    for (CurveObservation& o : data.observations) o.angle = CurveAngle::Response;
+    const ResponseQuantity response = sweepResponse(model);
+    data.sweep_column = model.load.force_sweep ? "force_N" : "moment_Nm";
+    data.response_column = response.column();
+    data.unit = response.unit;
+    return data;
+}
+
 CalibrationResult calibrate(const ModelDescription& model, const std::vector<CurvePoint>& curve,
                             const std::vector<FitParameter>& parameters, const CalibrationSettings& settings) {
-    return calibrate(model, flexionCurve(curve), parameters, settings);
+    return calibrate(model, responseCurve(model, curve), parameters, settings);
 }
 
 CalibrationResult calibrateSlackLengths(const ModelDescription& model, const std::vector<CurvePoint>& curve,

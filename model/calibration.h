@@ -52,12 +52,20 @@ struct CurvePoint {
 
 // The angles a curve may give, each a column of `ankle solve`'s response.csv: flexion as
 // Δθ from the rest (`dtheta_deg`, 0 at M = 0 by definition), inversion and internal
-// rotation as the angles themselves (`inversion_deg`, `internal_rotation_deg`).
-enum class CurveAngle { Flexion, Inversion, InternalRotation };
+// rotation as the angles themselves (`inversion_deg`, `internal_rotation_deg`). A tree
+// model's curve gives its sweep's response instead (description/response_quantity.h:
+// `dtheta_deg`, `dinversion_deg`, `dinternal_rotation_deg` or `displacement_mm`, from the
+// rest, 0 at no sweep load by definition), against its sweep (`moment_Nm` or `force_N`).
+enum class CurveAngle { Flexion, Inversion, InternalRotation, Response };
+constexpr int kCurveAngles = 4;
+// The column of a two-body model's angle; "response" for a tree model's response, whose
+// column is CalibrationData::response_column.
 const char* curveColumn(CurveAngle angle);
 
 // One measured value: `angle` at moment M of curve `curve`, with its weight in the sum of
 // squares (1/sd² for a standard deviation sd, or the curve's `weight` column; 1 if none).
+// For a tree model's force sweep `moment_Nm` holds the force [N] and `value_deg` the
+// displacement [mm] (CalibrationData::sweep_column, unit): the fit is the same in any unit.
 struct CurveObservation {
     int curve = 0;
     CurveAngle angle = CurveAngle::Flexion;
@@ -87,10 +95,19 @@ struct MeasuredCurve {
 struct CalibrationData {
     std::vector<MeasuredCurve> curves;
     std::vector<CurveObservation> observations;
+    // What the values are: a two-body model's angles [deg] against moment_Nm (these
+    // defaults), or a tree model's response against its sweep (description/response_quantity.h).
+    std::string sweep_column = "moment_Nm";
+    std::string response_column;  // a tree model's ("displacement_mm"); empty for a two-body model
+    std::string unit = "deg";     // the values', the residuals' and the offsets'
 };
 
 // One curve of Δθ at the given points, unweighted, no offset: the study's reference curve.
 CalibrationData flexionCurve(const std::vector<CurvePoint>& curve, const std::string& name = "curve");
+// The same of the model's response: flexionCurve() for a two-body model; for a tree model
+// its sweep's response (each point's moment_Nm the sweep's value, dtheta_deg the response).
+CalibrationData responseCurve(const ModelDescription& model, const std::vector<CurvePoint>& curve,
+                              const std::string& name = "curve");
 
 // A parameter to fit: a ligament's slack length (`name` == "slack", in mm) or a parameter
 // of its law by the law's name for it ("A", "B", "stiffness", ...).
@@ -174,8 +191,8 @@ struct CalibrationResult {
     int rest_rule_differences = 0;   // Jacobians whose rest took the rest rule's differences (2 rests per parameter)
     std::string status;              // Ipopt's status at the best start, or why nothing was fitted
     std::string explanation;         // the outcome in words: why a fit failed, or that it converged
-    std::vector<CurvePoint> target;  // the flexion observations, in the order given
-    std::vector<double> fitted_dtheta_deg;  // the fitted model's Δθ at each target moment
+    std::vector<CurvePoint> target;  // the flexion (or a tree model's response) observations, in the order given
+    std::vector<double> fitted_dtheta_deg;  // the fitted model's Δθ (or response) at each target moment
     std::vector<double> residual_deg;       // fitted − target
     // Every observation: the fitted model's value (its curve's offset included) and the residual.
     std::vector<CurveObservation> observed;
@@ -208,7 +225,7 @@ struct CalibrationResult {
 // Reentrant: no state is shared between calls but Ipopt's per-thread application.
 CalibrationResult calibrate(const ModelDescription& model, const CalibrationData& data,
                             const std::vector<FitParameter>& parameters, const CalibrationSettings& settings = {});
-// One flexion curve: calibrate(model, flexionCurve(curve), ...).
+// One curve of the model's response: calibrate(model, responseCurve(model, curve), ...).
 CalibrationResult calibrate(const ModelDescription& model, const std::vector<CurvePoint>& curve,
                             const std::vector<FitParameter>& parameters, const CalibrationSettings& settings = {});
 
@@ -217,10 +234,14 @@ CalibrationResult calibrateSlackLengths(const ModelDescription& model, const std
                                         const CalibrationSettings& settings = {});
 
 // A curve moment is a load step's when |M − M_step| ≤ this (the CSV's moments are written
-// with round-trip digits, so an exact match is usual): that step's solution is used.
+// with round-trip digits, so an exact match is usual): that step's solution is used. A tree
+// model's force sweep takes the same tolerance in N.
 constexpr double kMomentTolerance_Nm = 1e-6;
-// The load step a moment is at, or −1.
-int loadStepOf(const Load& load, double moment_Nm);
+// The load step a sweep value (N·m, or N for a force sweep) is at, or −1.
+int loadStepOf(const Load& load, double sweep);
+// Whether a curve's value is measured from the rest (Δθ, a tree model's response): 0 at no
+// load by definition, so a point there informs the fit only through its curve's offset.
+bool measuredFromRest(CurveAngle angle);
 
 // The curve and its exact Jacobian at the given parameter values (in the order of
 // `parameters`), for the tests and for callers with their own optimiser. `solved` is

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "description/ligament_laws.h"
+#include "description/validate.h"
+#include "model/calibration_tree_curve_model.h"
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
 #include "model/rest_location.h"
@@ -28,9 +30,12 @@ double angleDeg(CurveAngle a, const Pose& pose) {
         case CurveAngle::Flexion: return flexionDeg(pose.R);
         case CurveAngle::Inversion: return inversionDeg(pose.R);
         case CurveAngle::InternalRotation: return internalRotationDeg(pose.R);
+        case CurveAngle::Response: break;  // a tree model's, not a pose's angle
     }
     return 0;
 }
+
+}  // namespace
 
 // d angle [rad] / d displacement [δω; δv] at R, with dR = [δω]× R:
 // flexion = atan2(−R01, R11) gives dφ = δω_z − R21 (R01 δω_x + R11 δω_y)/(R01² + R11²);
@@ -60,23 +65,36 @@ Vector6 angleGradient(CurveAngle a, const Pose& pose) {
             g[1] = (R(2, 2) * R(0, 0) - R(2, 0) * R(0, 2)) / s;
             break;
         }
+        case CurveAngle::Response: break;  // a tree model's response: its own gradient
     }
     return g;
 }
-
-}  // namespace
 
 const char* curveColumn(CurveAngle angle) {
     switch (angle) {
         case CurveAngle::Flexion: return "dtheta_deg";
         case CurveAngle::Inversion: return "inversion_deg";
         case CurveAngle::InternalRotation: return "internal_rotation_deg";
+        case CurveAngle::Response: return "response";
     }
     return "";
 }
 
 ModelDescription explicitSlack(const ModelDescription& model) {
     ModelDescription out = model;
+    if (!fitsTwoBodyPath(model)) {
+        // The general path's slack lengths are the description's own (slackLength): a
+        // reference strain is at the reference configuration, no rest strain is solved.
+        if (hasRestStrains(model))
+            throw std::invalid_argument(
+                "a tree model's rest_strain slack lengths are not solved here: give them as slack_length, "
+                "slack_factor or reference_strain");
+        for (Ligament& l : out.ligaments) {
+            l.slack_value = slackLength(model, l);
+            l.slack_kind = SlackKind::Length;
+        }
+        return out;
+    }
     AnkleSystem system(model);
     if (hasRestStrains(model)) {
         const RestStrainSolution rs = solveRestStrains(system, model);
@@ -89,22 +107,29 @@ ModelDescription explicitSlack(const ModelDescription& model) {
     return out;
 }
 
-CurveModel::CurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
-                       const std::vector<CurveQuery>& queries)
+std::unique_ptr<CurveModel> makeCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                                           const std::vector<CurveQuery>& queries) {
+    if (fitsTwoBodyPath(base)) return std::make_unique<TwoBodyCurveModel>(base, parameters, queries);
+    return std::make_unique<TreeCurveModel>(base, parameters, queries);
+}
+
+TwoBodyCurveModel::TwoBodyCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                                     const std::vector<CurveQuery>& queries)
     : base_(base), parameters_(parameters), system_(base), queries_(queries) {
     const Load& load = base.load;
     const double lo = std::min(load.moment_min_Nm, load.moment_max_Nm) - kMomentTolerance_Nm;
     const double hi = std::max(load.moment_min_Nm, load.moment_max_Nm) + kMomentTolerance_Nm;
     for (CurveQuery& q : queries_) {
-        if (!(q.moment_Nm >= lo && q.moment_Nm <= hi))
-            throw std::invalid_argument("moment " + std::to_string(q.moment_Nm) +
-                                        " N*m is outside the model's load range");
-        const int step = loadStepOf(load, q.moment_Nm);
-        if (step >= 0) q.moment_Nm = load.momentAt(step);  // the step's own value, within the tolerance
-        const auto at = std::find(moments_.begin(), moments_.end(), q.moment_Nm);
+        if (q.angle == CurveAngle::Response)
+            throw std::invalid_argument("a two-body model's curve gives angles (dtheta_deg, ...), not a response");
+        if (!(q.sweep >= lo && q.sweep <= hi))
+            throw std::invalid_argument("moment " + std::to_string(q.sweep) + " N*m is outside the model's load range");
+        const int step = loadStepOf(load, q.sweep);
+        if (step >= 0) q.sweep = load.momentAt(step);  // the step's own value, within the tolerance
+        const auto at = std::find(moments_.begin(), moments_.end(), q.sweep);
         moment_of_.push_back(static_cast<size_t>(at - moments_.begin()));
         if (at == moments_.end()) {
-            moments_.push_back(q.moment_Nm);
+            moments_.push_back(q.sweep);
             steps_.push_back(step);
         }
     }
@@ -119,11 +144,11 @@ CurveModel::CurveModel(const ModelDescription& base, const std::vector<FitParame
     }
 }
 
-double CurveModel::startValue(const FitParameter& p) const {
+double TwoBodyCurveModel::startValue(const FitParameter& p) const {
     return p.isSlack() ? base_.ligaments[p.ligament].slack_value : base_.ligaments[p.ligament].parameters.at(p.name);
 }
 
-void CurveModel::apply(const std::vector<double>& values) {
+void TwoBodyCurveModel::apply(const std::vector<double>& values) {
     values_ = values;
     JointForces& forces = system_.updForces();
     std::vector<bool> law_changed(base_.ligaments.size(), false);
@@ -140,7 +165,7 @@ void CurveModel::apply(const std::vector<double>& values) {
             forces.setLigamentLaw(static_cast<int>(i), makeLigamentLaw(base_.ligaments[i].law, laws_[i]));
 }
 
-const Equilibrium& CurveModel::equilibriumOf(size_t query) const {
+const Equilibrium& TwoBodyCurveModel::equilibriumOf(size_t query) const {
     const size_t m = moment_of_[query];
     return steps_[m] >= 0 ? sweep_.points[steps_[m]].equilibrium : off_step_[m];
 }
@@ -148,7 +173,7 @@ const Equilibrium& CurveModel::equilibriumOf(size_t query) const {
 // A moment between two load steps, by Newton from the solved step beside it: first the one
 // farther from M = 0 (loaded, where the stiffness is well defined), then the nearer one
 // (at M = 0 the neutral zone's end toward the moment, where the sweep's chain starts).
-bool CurveModel::solveOffStep(size_t m) {
+bool TwoBodyCurveModel::solveOffStep(size_t m) {
     const Load& load = base_.load;
     const double M = moments_[m];
     int below = -1, above = -1;
@@ -170,7 +195,7 @@ bool CurveModel::solveOffStep(size_t m) {
     return false;
 }
 
-bool CurveModel::solve() {
+bool TwoBodyCurveModel::solve() {
     ++sweeps_;
     sweep_ = solveSweep(system_, base_.load, base_.solver);
     if (!sweep_.rest.solved) return false;
@@ -182,13 +207,13 @@ bool CurveModel::solve() {
         const Equilibrium& e = equilibriumOf(k);
         if (!e.solved) return false;
         const CurveQuery& q = queries_[k];
-        if (q.angle == CurveAngle::Flexion) values_deg_[k] = q.moment_Nm == 0 ? 0.0 : flexionDeg(e.pose.R) - rest_deg;
+        if (q.angle == CurveAngle::Flexion) values_deg_[k] = q.sweep == 0 ? 0.0 : flexionDeg(e.pose.R) - rest_deg;
         else values_deg_[k] = angleDeg(q.angle, e.pose);
     }
     return true;
 }
 
-bool CurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
+bool TwoBodyCurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
     const int np = static_cast<int>(parameters_.size());
     J.setZero(static_cast<Eigen::Index>(queries_.size()), np);
     const MotionMap& H = system_.motionMap();
@@ -211,14 +236,14 @@ bool CurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
     for (size_t k = 0; k < queries_.size(); ++k) {
         const CurveQuery& q = queries_[k];
         const auto row = static_cast<Eigen::Index>(k);
-        if (q.moment_Nm == 0) {
+        if (q.sweep == 0) {
             // Δθ ≡ 0 at the rest; another angle is the rest's own.
             if (q.angle != CurveAngle::Flexion) J.row(row) = rest_grad.row(indexOf(q.angle));
             continue;
         }
         const Equilibrium& e = equilibriumOf(k);
         Eigen::MatrixXd& d = du[moment_of_[k]];
-        if (d.size() == 0) d = poseSensitivity(e.pose, q.moment_Nm);
+        if (d.size() == 0) d = poseSensitivity(e.pose, q.sweep);
         const Eigen::RowVectorXd g = (angleGradient(q.angle, e.pose).transpose() * H) * kDegPerRad;
         const Eigen::RowVectorXd at_pose = g * d;
         if (q.angle == CurveAngle::Flexion) J.row(row) = at_pose - rest_grad.row(indexOf(q.angle));
@@ -228,7 +253,7 @@ bool CurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
 }
 
 // du/dp of the equilibrium at `pose` under sweep moment M: K⁻¹ ∂Q/∂p.
-Eigen::MatrixXd CurveModel::poseSensitivity(const Pose& pose, double M) {
+Eigen::MatrixXd TwoBodyCurveModel::poseSensitivity(const Pose& pose, double M) {
     const GeneralizedLoads loads(system_.forces(), system_.motionMap());
     GeneralizedState at;
     loads.at(pose, M, at, true);
@@ -241,7 +266,7 @@ Eigen::MatrixXd CurveModel::poseSensitivity(const Pose& pose, double M) {
 }
 
 // ∂wrench/∂p_k at `pose`: ligament i's wrench is [r × f; f], f = −T u.
-Vector6 CurveModel::wrenchDerivative(const Pose& pose, int k) {
+Vector6 TwoBodyCurveModel::wrenchDerivative(const Pose& pose, int k) {
     const FitParameter& p = parameters_[k];
     const CentralElement& e = system_.forces().ligament(p.ligament);
     const Eigen::Vector3d r = pose.R * e.on_moving_mm;
@@ -271,7 +296,7 @@ Vector6 CurveModel::wrenchDerivative(const Pose& pose, int k) {
 }
 
 // The unloaded rest's angles by the rest rule, differenced in each parameter.
-bool CurveModel::restRuleGradient(Eigen::MatrixXd& g) {
+bool TwoBodyCurveModel::restRuleGradient(Eigen::MatrixXd& g) {
     // Where the rest is the start pose with every ligament strictly slack there, the
     // start stays in the zone for every nearby p, and the rule keeps it: dq/dp = 0
     // (the contacts' limits do not depend on the parameters). The usual case, and free.
@@ -300,7 +325,7 @@ bool CurveModel::restRuleGradient(Eigen::MatrixXd& g) {
     return ok;
 }
 
-bool CurveModel::restIsStartInside() const {
+bool TwoBodyCurveModel::restIsStartInside() const {
     const Pose start{};
     const Pose& rest = sweep_.rest.pose;
     if ((rest.R - start.R).cwiseAbs().maxCoeff() > 1e-12 || (rest.p_mm - start.p_mm).cwiseAbs().maxCoeff() > 1e-12)

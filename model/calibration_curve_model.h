@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "model/ankle_system.h"
@@ -12,37 +13,63 @@
 
 namespace ankle {
 
-// The description with every slack an explicit slack_length (rest strains solved first).
+// The description with every slack an explicit slack_length (rest strains solved first;
+// a tree model's reference strains are at its reference configuration).
 // Throws std::invalid_argument when the rest strains do not solve.
 ModelDescription explicitSlack(const ModelDescription& model);
 
-// The point at which an angle is measured.
+// The point at which an angle (or a tree model's response) is measured.
 struct CurveQuery {
-    double moment_Nm = 0;
+    double sweep = 0;  // the sweep's value: N·m, or N for a tree model's force sweep
     CurveAngle angle = CurveAngle::Flexion;
 };
 
+// What the fit asks of the model (model/calibration.cpp): the parameters applied in place,
+// the curves' points solved, their values and the exact d value/dp. makeCurveModel() picks
+// the implementation by the statics the model takes (description/validate.h's
+// fitsTwoBodyPath): TwoBodyCurveModel below, or TreeCurveModel
+// (model/calibration_tree_curve_model.h).
 class CurveModel {
+public:
+    virtual ~CurveModel() = default;
+    virtual double startValue(const FitParameter& p) const = 0;
+    // Sets the parameters in the system's forces.
+    virtual void apply(const std::vector<double>& values) = 0;
+    // The sweep and the points off its steps at the applied values; false if the rest or a
+    // point queried did not solve.
+    virtual bool solve() = 0;
+    // Each query's value at the last solve(): Δθ from the rest, or the angle; for a tree
+    // model its response from the rest, in the response's unit.
+    virtual const std::vector<double>& values() const = 0;
+    // d value/dp at the last solve() (which must have succeeded), queries × parameters;
+    // false if a difference of the rest did not solve.
+    virtual bool jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) = 0;
+    virtual int sweeps() const = 0;
+    virtual int ruleDifferences() const = 0;
+};
+
+// Throws std::invalid_argument for a point outside the load range, a parameter the model
+// does not have, or a query the model's statics do not measure.
+std::unique_ptr<CurveModel> makeCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                                           const std::vector<CurveQuery>& queries);
+
+// d angle [rad] / d displacement [δω; δv] of a body at `pose`, with dR = [δω]× R.
+Vector6 angleGradient(CurveAngle a, const Pose& pose);
+
+class TwoBodyCurveModel final : public CurveModel {
 public:
     // Throws std::invalid_argument for a moment outside the load range or a parameter the
     // model does not have.
-    CurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
-               const std::vector<CurveQuery>& queries);
+    TwoBodyCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                      const std::vector<CurveQuery>& queries);
 
-    double startValue(const FitParameter& p) const;
-    // Sets the parameters in the system's forces.
-    void apply(const std::vector<double>& values);
-    // The sweep and the moments off its steps at the applied values; false if the rest or a
-    // point queried did not solve.
-    bool solve();
-    // Each query's value at the last solve(): Δθ from the rest, or the angle.
-    const std::vector<double>& values() const { return values_deg_; }
-    // d value/dp at the last solve() (which must have succeeded), queries × parameters;
-    // false if a rest-rule difference did not solve.
-    bool jacobian(Eigen::MatrixXd& J, bool& rest_by_rule);
-
-    int sweeps() const { return sweeps_; }
-    int ruleDifferences() const { return rule_differences_; }
+    double startValue(const FitParameter& p) const override;
+    void apply(const std::vector<double>& values) override;
+    bool solve() override;
+    const std::vector<double>& values() const override { return values_deg_; }
+    bool jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) override;
+    int sweeps() const override { return sweeps_; }
+    int ruleDifferences() const override { return rule_differences_; }
 
 private:
     const Equilibrium& equilibriumOf(size_t query) const;

@@ -98,6 +98,26 @@ double MultibodyForces::measure(const MultibodyElement& e, const Configuration& 
     return m;
 }
 
+Eigen::VectorXd MultibodyForces::pathGradient(const MultibodyElement& e, const Configuration& c) const {
+    const int n = kinematics_.coordinateCount();
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(n);
+    Matrix3X J(3, n);
+    const std::size_t np = e.points.size();
+    // m = Σ |x_{s+1} − x_s|, ∂m/∂x_s = u_{s−1} − u_s, as addPath's.
+    std::vector<Eigen::Vector3d> x(np);
+    for (std::size_t s = 0; s < np; ++s) x[s] = location(e.points[s], c);
+    for (std::size_t s = 0; s < np; ++s) {
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        if (s > 0) g += (x[s] - x[s - 1]).normalized();
+        if (s + 1 < np) g -= (x[s + 1] - x[s]).normalized();
+        J.setZero();
+        const std::vector<int>& path = kinematics_.path(e.points[s].body);
+        kinematics_.jacobian(c, e.points[s].body, x[s], false, path, J);
+        grad.noalias() += J.transpose() * g;
+    }
+    return grad;
+}
+
 ElementReport MultibodyForces::report(const MultibodyElement& e, const Configuration& c) const {
     const double m = measure(e, c);
     return elementReport(e.kind, m, e.at(m), e.slack_mm, e.hertz);

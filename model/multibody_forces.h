@@ -66,6 +66,13 @@ public:
     // Q and (when asked) K at the configuration under the sweep's value (N·m or N).
     void evaluate(const Configuration& c, double sweep, MultibodyLoads& out, bool with_stiffness) const;
 
+    // A calibration's parameters, changed in place (model/calibration_tree_curve_model.h):
+    // ligament i's slack length [mm] and law.
+    void setSlackLength(int ligament, double slack_mm) { elements_[ligament].slack_mm = slack_mm; }
+    void setLigamentLaw(int ligament, const LigamentLaw& law) { elements_[ligament].law = law; }
+    // ∂m/∂q of a ligament's path length over every coordinate at the configuration.
+    Eigen::VectorXd pathGradient(const MultibodyElement& e, const Configuration& c) const;
+
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
     ElementReport report(const MultibodyElement& e, const Configuration& c) const;

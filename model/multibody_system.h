@@ -29,6 +29,8 @@ public:
     const ModelDescription& description() const { return model_; }
     const TreeKinematics& kinematics() const { return kinematics_; }
     const MultibodyForces& forces() const { return forces_; }
+    // For a calibration's parameters, changed in place (the Simbody side reads them too).
+    MultibodyForces& updForces() { return forces_; }
 
     // The coordinates the statics solve for: all but the held ones.
     const std::vector<int>& freeCoordinates() const { return free_; }

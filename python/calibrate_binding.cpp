@@ -5,7 +5,6 @@
 
 #include "app/calibration_json.h"
 #include "app/curve_csv.h"
-#include "description/validate.h"
 #include "python/bindings.h"
 #include "python/model_handle.h"
 
@@ -19,10 +18,6 @@ void bindCalibrate(py::module_& m) {
         [](const ModelHandle& handle, const std::vector<std::string>& curves, const std::string& fit, bool free_offset,
            int max_iterations) {
             const ModelDescription model = handle.description();
-            if (!fitsTwoBodyPath(model))
-                throw py::value_error(
-                    "the model needs the general statics (several bodies, via points, planes, a force sweep or a "
-                    "hold): calibrate() takes two-body models only");
             std::vector<FitParameter> parameters;
             try {
                 parameters = parseFitParameters(model, fit);

@@ -34,6 +34,7 @@ ankle_test(test_zone_barrier test_zone_barrier.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_rest_strain test_rest_strain.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration test_calibration.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_curve_model test_calibration_curve_model.cpp LIBS ankle_model ankle_xml)
+ankle_test(test_calibration_tree test_calibration_tree.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_parameters test_calibration_parameters.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_statistics test_calibration_statistics.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_noise test_calibration_noise.cpp LIBS ankle_model ankle_xml)
@@ -82,6 +83,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_calibrate.py --ankle $<TARGET_FILE:ankle>
                    --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
   set_tests_properties(cli_calibrate PROPERTIES TIMEOUT 600)
+  add_test(NAME cli_calibrate_tree
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_calibrate_tree.py --ankle $<TARGET_FILE:ankle>
+                   --model ${PROJECT_SOURCE_DIR}/xml/knee_lachman.xml)
+  set_tests_properties(cli_calibrate_tree PROPERTIES TIMEOUT 600)
   # Nothing lost, nothing misread: refused resumes, outputs over inputs, a full disk (a tmpfs
   # it mounts as root; skipped, 77, where it cannot), studies known by content.
   add_test(NAME cli_data_safety
@@ -119,6 +124,7 @@ ankle_test(test_study_summary test_study_summary.cpp LIBS ankle_study)
 ankle_test(test_candidate_file test_candidate_file.cpp LIBS ankle_study)
 ankle_test(test_candidate_record_json test_candidate_record_json.cpp LIBS ankle_study)
 ankle_test(test_tree_study test_tree_study.cpp LIBS ankle_study ankle_xml)
+ankle_test(test_tree_study_calibrated test_tree_study_calibrated.cpp LIBS ankle_study ankle_xml)
 # The statistics: one concept a file in app/stats/, each tested here.
 ankle_test(test_bootstrap test_bootstrap.cpp LIBS ankle_stats)
 ankle_test(test_quantile test_quantile.cpp LIBS ankle_stats)

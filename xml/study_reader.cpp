@@ -161,7 +161,8 @@ private:
         if (!kind) xml::fail(file_, e, "approach '" + a.name + "' has no kind: give one of " + tags);
         const KindSpec& spec = kind->spec();
         a.kind = spec.tag;
-        if (kind->solvesSlack() && !fitsTwoBodyPath(base))
+        // The calibrated approach fits a tree model's response too (model/calibration_tree_curve_model.h).
+        if (kind->solvesSlack() && !fitsTwoBodyPath(base) && spec.tag != "calibrated")
             xml::fail(
                 file_, e,
                 "approach '" + a.name + "' (" + spec.tag +

@@ -21,6 +21,12 @@ Curve baseModelResponse(const StudyDescription& study) {
 }
 
 std::vector<double> baseSlackLengths_mm(const StudyDescription& study) {
+    if (!fitsTwoBodyPath(study.base)) {
+        // The general path solves no rest strains: the description's own slack lengths.
+        std::vector<double> out;
+        for (const Ligament& l : study.base.ligaments) out.push_back(slackLength(study.base, l));
+        return out;
+    }
     AnkleSystem system(study.base);
     if (hasRestStrains(study.base) && !solveRestStrains(system, study.base).solved) return {};
     std::vector<double> out;

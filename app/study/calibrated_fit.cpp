@@ -19,7 +19,7 @@ CalibratedSlack fitCalibratedSlack(const CandidateRecord& rec, const std::vector
     }
     std::vector<CurvePoint> curve;
     for (size_t k = 0; k < rec.reference().curve.dtheta_deg.size(); ++k)
-        curve.push_back({rec.model.load.momentAt(static_cast<int>(k)), rec.reference().curve.dtheta_deg[k]});
+        curve.push_back({rec.model.load.sweepAt(static_cast<int>(k)), rec.reference().curve.dtheta_deg[k]});
 
     GlobalFitSettings settings;
     // The curve is fitted exactly at the optimum, so a start that stalls short of it has

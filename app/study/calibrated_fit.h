@@ -4,7 +4,9 @@
 // 0: a fit is searched for (model/calibration_global.h) from the base model's slack lengths,
 // then from each other approach's, then from kSeededStarts points drawn from the candidate's
 // own stream (RandomStream::CalibrationStarts) uniformly in the first start's box, until one
-// reaches kCalibratedOptimum_deg. A fit that ends above it says so in its record.
+// reaches kCalibratedOptimum_deg. A fit that ends above it says so in its record. A tree
+// model's curve is its sweep's response (model/calibration.h's responseCurve), in its own
+// unit: the optimum is then 1e-6 mm for a displacement.
 #pragma once
 
 #include <string>

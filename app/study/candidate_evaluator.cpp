@@ -182,7 +182,8 @@ CandidateRecord CandidateEvaluator::evaluateUntimed(
     }
     const VariantSolver solve = [&](const SlackRequest* request, const std::vector<std::vector<double>>& other_slack_mm,
                                     VariantOutcome& out) {
-        return system ? solveTwoBody(*system, rec, request, other_slack_mm, out) : solveTree(rec, request, out);
+        return system ? solveTwoBody(*system, rec, request, other_slack_mm, out)
+                      : solveTree(rec, request, other_slack_mm, out);
     };
     VariantOutcome reference;
     if (solveReference(rec, solve, reference)) solveApproaches(rec, requests_of(rec.rest_length_mm), solve, reference);
@@ -222,11 +223,30 @@ bool CandidateEvaluator::solveTwoBody(AnkleSystem& system, CandidateRecord& rec,
     return true;
 }
 
-bool CandidateEvaluator::solveTree(const CandidateRecord& rec, const SlackRequest* request, VariantOutcome& out) {
+bool CandidateEvaluator::solveTree(const CandidateRecord& rec, const SlackRequest* request,
+                                   const std::vector<std::vector<double>>& other_slack_mm, VariantOutcome& out) {
     ModelDescription model = rec.model;
+    if (request && request->rule == SlackRule::Calibrated) {
+        // Fitted to the candidate's own response curve, as on the two-body path.
+        if (base_slack_mm_.empty()) base_slack_mm_ = baseSlackLengths_mm(study_);
+        const CalibratedSlack fit =
+            fitCalibratedSlack(rec, base_slack_mm_, other_slack_mm, study_.runs.at(rec.run).seed, rec.run, rec.index);
+        if (!fit.solved) {
+            out.slack_mm = base_slack_mm_;  // where the fit started: the record has a slack per ligament
+            out.fit = fit.outcome;
+            out.reason = "no_convergence";
+            out.detail = fit.detail;
+            return false;
+        }
+        for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = fit.slack_mm.at(i);
+        out = solveTreeVariant(model);
+        out.slack_mm = fit.slack_mm;
+        out.fit = fit.outcome;
+        return true;
+    }
     if (request) {
-        // The study refuses the approaches that solve for their slack lengths on this path
-        // (xml/study_reader.cpp): a request gives them.
+        // The study refuses the other approaches that solve for their slack lengths on this
+        // path (xml/study_reader.cpp): a request gives them.
         if (request->rule != SlackRule::Given)
             throw std::invalid_argument("a tree model's study takes approaches that give their slack lengths");
         for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = request->slack_mm.at(i);

@@ -138,7 +138,7 @@ void writeApproach(JsonWriter& w, const RecordLayout& layout, const VariantResul
     if (a.solved && !a.error_range.empty()) writeNumbers(w, a.error_range);
     else w.null();
     if (a.fit.fitted) {
-        w.key("fit").beginObject().field("rms_deg", a.fit.rms_deg).field("starts", a.fit.starts);
+        w.key("fit").beginObject().field(layout.fitRmsKey(), a.fit.rms_deg).field("starts", a.fit.starts);
         w.field("optimum", a.fit.optimum).endObject();
     }
     if (full) {
@@ -247,7 +247,8 @@ VariantResult RecordReader::readApproach(const JsonValue& a, size_t k) const {
     }
     if (const JsonValue* stats = a.find("stats")) out.stats = readStats(*stats);
     if (const JsonValue* fit = a.find("fit"))
-        out.fit = {true, numberOrNaN(fit->at("rms_deg")), fit->at("starts").asInt(), fit->at("optimum").asBool()};
+        out.fit = {true, numberOrNaN(fit->at(layout_.fitRmsKey())), fit->at("starts").asInt(),
+                   fit->at("optimum").asBool()};
     return out;
 }
 

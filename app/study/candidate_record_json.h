@@ -46,6 +46,7 @@ struct RecordLayout {
     std::string curveKey() const { return response.column(); }
     std::string errorKey() const { return "error_" + response.unit; }
     std::string errorRangeKey() const { return "error_range_" + response.unit; }
+    std::string fitRmsKey() const { return "rms_" + response.unit; }  // a calibrated approach's fit
 };
 
 // The record as JSON on one line, without a trailing newline.

@@ -10,7 +10,9 @@ def calibrate(model, curves, fit="slack", free_offset=False, max_iterations=60):
     """Fits `model`'s parameters to measured curves, as `ankle calibrate` does.
 
     curves: a CSV file or a list of them (moment_Nm and dtheta_deg, for a free joint also
-    inversion_deg, internal_rotation_deg; optionally sd_deg or weight). fit: the `--fit` list
+    inversion_deg, internal_rotation_deg; optionally sd_deg or weight; for a model of the
+    general statics its sweep and response, e.g. force_N and displacement_mm, optionally
+    sd_mm or sd_deg or weight: xml/README.md's calibration section). fit: the `--fit` list
     ("slack", "slack,A", "ATF.slack", ...). free_offset: each curve's zero is fitted.
     Returns (fitted Model, record): the record is calibration.json's content as a dict.
     A bad curve raises InputError (`FILE:LINE: what is wrong`); a bad argument ValueError

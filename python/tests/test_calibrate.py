@@ -53,9 +53,31 @@ def test_calibrate_bad_curve_is_an_input_error(planar_xml, tmp_path):
     assert "decimal commas?" in e.value.message
 
 
-def test_calibrate_refuses_a_tree_model(source_dir, tmp_path):
+def test_calibrate_fits_a_tree_model(source_dir, tmp_path):
+    """The knee's Lachman curve (force_N, displacement_mm) made with a stiffer ACL bundle,
+    fitted back from the shipped stiffness; the record's keys in the response's unit."""
+    xml = source_dir / "xml" / "knee_lachman.xml"
+    known = ap.load_model(xml)
+    known.ligaments["ACLpl"].stiffness *= 1.1
+    r = known.solve()
+    curve = tmp_path / "lachman.csv"
+    with open(curve, "w", encoding="utf-8") as f:
+        f.write("force_N,displacement_mm\n")
+        for F, d in list(zip(r.force_N, r.displacement_mm))[::2]:
+            f.write(f"{F!r},{d!r}\n")
+    fitted, record = ap.calibrate(ap.load_model(xml), curve, fit="ACLpl.stiffness")
+    assert record["converged"] is True, record["explanation"]
+    assert fitted.ligaments["ACLpl"].stiffness == pytest.approx(known.ligaments["ACLpl"].stiffness, rel=1e-7)
+    assert record["rms_mm"] < 1e-8 and "rms_deg" not in record
+    assert record["curves"][0]["columns"] == ["displacement_mm"]
+    assert {"force_N", "target_mm", "fitted_mm", "residual_mm"} <= set(record["steps"][0])
+
+
+def test_calibrate_a_tree_models_curve_needs_its_columns(source_dir, tmp_path):
     knee = ap.load_model(source_dir / "xml" / "knee_lachman.xml")
     curve = tmp_path / "curve.csv"
     curve.write_text("moment_Nm,dtheta_deg\n1,0.5\n", encoding="utf-8")
-    with pytest.raises(ValueError, match="two-body models only"):
+    with pytest.raises(ap.InputError) as e:
         ap.calibrate(knee, curve)
+    assert (e.value.file, e.value.line) == (str(curve), 1)
+    assert "missing column 'force_N'" in e.value.message
