@@ -69,6 +69,13 @@ public:
     // sweep: Q(s1) = Q(s0) + (s1 − s0)·∂Q/∂s.
     void sweepDerivative(const Configuration& c, MultibodyLoads& out) const;
 
+    // A calibration's parameters, changed in place (model/calibration_tree_curve_model.h):
+    // ligament i's slack length [mm] and law.
+    void setSlackLength(int ligament, double slack_mm) { elements_[ligament].slack_mm = slack_mm; }
+    void setLigamentLaw(int ligament, const LigamentLaw& law) { elements_[ligament].law = law; }
+    // ∂m/∂q of a ligament's path length over every coordinate at the configuration.
+    Eigen::VectorXd pathGradient(const MultibodyElement& e, const Configuration& c) const;
+
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
     // Element i's measure's derivatives over every coordinate: out.Q = −∂m/∂q and
