@@ -200,26 +200,38 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
     const double T = v.tension_N;
     b.grad.setZero();
     if (with_stiffness) b.K.setZero();
+    // ∂x/∂q at this point and the last, alternating between the two buffers.
+    auto* cur = &b.cur;
+    auto* prev = &b.prev;
+    bool prev_moves = false;
     for (std::size_t s = 0; s < np; ++s) {
         const int body = e.points[s].body;
-        b.cur.setZero();  // on the fixed body it stays so
-        kinematics_.jacobian(c, body, xs_[s], false, w.columns[s], b.cur);
+        // A point on the fixed body does not move: its ∂x/∂q and curvature vanish.
+        const bool moves = !kinematics_.path(body).empty();
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         if (s > 0) g += us[s - 1];
         if (s + 1 < np) g -= us[s];
-        b.grad.noalias() += b.cur.transpose() * g;
-        if (with_stiffness) {
+        if (moves) {
+            cur->setZero();
+            kinematics_.jacobian(c, body, xs_[s], false, w.columns[s], *cur);
+            b.grad.noalias() += cur->transpose() * g;
+        }
+        if (with_stiffness && (moves || prev_moves)) {
             if (s > 0) {
-                // The segment's curvature: (I − u uᵀ)/l on the difference of its ends' motions.
-                b.D = b.cur - b.prev;
+                // The segment's curvature: (I − u uᵀ)/l on the difference of its ends'
+                // motions D (a fixed end's motion is zero).
+                if (!moves) b.D = -*prev;
+                else if (!prev_moves) b.D = *cur;
+                else b.D = *cur - *prev;
                 Eigen::Matrix3d P = -us[s - 1] * us[s - 1].transpose();
                 P.diagonal().array() += 1.0;
-                b.PD.noalias() = (T / ls_[s - 1]) * P * b.D;
-                b.K.noalias() += b.D.transpose() * b.PD;
+                const auto PD = ((T / ls_[s - 1]) * P * b.D).eval();
+                b.K.noalias() += b.D.transpose() * PD;
             }
-            kinematics_.addCurvature(c, body, b.cur, T * g, w.columns[s], b.K);
+            if (moves) kinematics_.addCurvature(c, body, *cur, T * g, w.columns[s], b.K);
         }
-        b.prev.swap(b.cur);
+        std::swap(cur, prev);
+        prev_moves = moves;
     }
     const std::vector<int>& q = w.coordinates;
     for (Eigen::Index i = 0; i < k; ++i) out.Q[q[i]] -= T * b.grad[i];

@@ -81,9 +81,9 @@ private:
     // A path's workspaces over its k coordinates, fixed-size for a few.
     template <int N>
     struct PathWork {
-        explicit PathWork(Eigen::Index k = 0) : prev(3, k), cur(3, k), D(3, k), PD(3, k), grad(k), K(k, k) {}
-        Eigen::Matrix<double, 3, N> prev, cur, D, PD;  // ∂x/∂q at the last point and this one
-        Eigen::Matrix<double, N, 1> grad;              // ∂m/∂q
+        explicit PathWork(Eigen::Index k = 0) : prev(3, k), cur(3, k), D(3, k), grad(k), K(k, k) {}
+        Eigen::Matrix<double, 3, N> prev, cur, D;  // ∂x/∂q at the last point and this one, their difference
+        Eigen::Matrix<double, N, 1> grad;          // ∂m/∂q
         Eigen::Matrix<double, N, N> K;
     };
     // An element's share of the coordinates: those that move any of its points (the union

@@ -203,8 +203,17 @@ public:
 
 private:
     TreeEquilibrium solveFrom(const Eigen::VectorXd& from, double s0, double s1) {
-        const bool predicted = startPredicted(from, s0, s1);
+        bool predicted = startPredicted(from, s0, s1);
         TreeEquilibrium e = iterate(newton_, settings_, settings_.max_newton_iterations);
+        // Where Newton fails from the prediction, the solved point itself is the start tried
+        // before the step is halved: a prediction loses no step that start reaches.
+        if (!e.solved && predicted) {
+            const int spent = e.iterations;
+            newton_.start(from, s1);
+            e = iterate(newton_, settings_, settings_.max_newton_iterations);
+            e.iterations += spent;
+            predicted = false;
+        }
         if (e.solved) {
             newton_.release(kept_.at);
             kept_.sweep = s1;

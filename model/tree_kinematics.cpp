@@ -51,7 +51,8 @@ int TreeKinematics::bodyIndex(const std::string& name) const {
 
 void TreeKinematics::configure(const Eigen::VectorXd& q, Configuration& out) const {
     out.q = q;
-    out.bodies.assign(body_names_.size(), Pose{});
+    // Every moving body's pose is set below; the fixed ones stay at the identity.
+    if (out.bodies.size() != body_names_.size()) out.bodies.assign(body_names_.size(), Pose{});
     out.axis.resize(mobilities_.size());
     out.centre.resize(mobilities_.size());
     for (int j : joint_order_) {
