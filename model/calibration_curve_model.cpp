@@ -113,27 +113,8 @@ std::unique_ptr<CurveModel> makeCurveModel(const ModelDescription& base, const s
     return std::make_unique<TreeCurveModel>(base, parameters, queries);
 }
 
-TwoBodyCurveModel::TwoBodyCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
-                                     const std::vector<CurveQuery>& queries)
-    : base_(base), parameters_(parameters), system_(base), queries_(queries) {
-    const Load& load = base.load;
-    const double lo = std::min(load.moment_min_Nm, load.moment_max_Nm) - kMomentTolerance_Nm;
-    const double hi = std::max(load.moment_min_Nm, load.moment_max_Nm) + kMomentTolerance_Nm;
-    for (CurveQuery& q : queries_) {
-        if (q.angle == CurveAngle::Response)
-            throw std::invalid_argument("a two-body model's curve gives angles (dtheta_deg, ...), not a response");
-        if (!(q.sweep >= lo && q.sweep <= hi))
-            throw std::invalid_argument("moment " + std::to_string(q.sweep) + " N*m is outside the model's load range");
-        const int step = loadStepOf(load, q.sweep);
-        if (step >= 0) q.sweep = load.momentAt(step);  // the step's own value, within the tolerance
-        const auto at = std::find(moments_.begin(), moments_.end(), q.sweep);
-        moment_of_.push_back(static_cast<size_t>(at - moments_.begin()));
-        if (at == moments_.end()) {
-            moments_.push_back(q.sweep);
-            steps_.push_back(step);
-        }
-    }
-    off_step_.resize(moments_.size());
+FittedParameters::FittedParameters(const ModelDescription& base, const std::vector<FitParameter>& parameters)
+    : base_(base), parameters_(parameters) {
     laws_.reserve(base.ligaments.size());
     for (const Ligament& l : base.ligaments) laws_.push_back(l.parameters);
     for (const FitParameter& p : parameters_) {
@@ -144,30 +125,75 @@ TwoBodyCurveModel::TwoBodyCurveModel(const ModelDescription& base, const std::ve
     }
 }
 
-double TwoBodyCurveModel::startValue(const FitParameter& p) const {
+double FittedParameters::startValue(const FitParameter& p) const {
     return p.isSlack() ? base_.ligaments[p.ligament].slack_value : base_.ligaments[p.ligament].parameters.at(p.name);
 }
 
-void TwoBodyCurveModel::apply(const std::vector<double>& values) {
-    values_ = values;
-    JointForces& forces = system_.updForces();
-    std::vector<bool> law_changed(base_.ligaments.size(), false);
-    for (size_t k = 0; k < parameters_.size(); ++k) {
-        const FitParameter& p = parameters_[k];
-        if (p.isSlack()) forces.setSlackLength(p.ligament, values[k]);
-        else {
-            laws_[p.ligament].set(p.name, values[k]);
-            law_changed[p.ligament] = true;
-        }
-    }
-    for (size_t i = 0; i < law_changed.size(); ++i)
-        if (law_changed[i])
-            forces.setLigamentLaw(static_cast<int>(i), makeLigamentLaw(base_.ligaments[i].law, laws_[i]));
+double FittedParameters::tensionDerivative(size_t k, double l, double slack_mm, double stiffness_N_mm) const {
+    const FitParameter& p = parameters_[k];
+    // T = f(l/l_s − 1): ∂T/∂l_s = −f′·l/l_s² = −(dT/dl)·l/l_s.
+    if (p.isSlack()) return -stiffness_N_mm * l / slack_mm;
+    const double v = values_[k];
+    const double h = kRelativeStep * std::max(std::abs(v), 1e-3);
+    ParameterValues up = laws_[p.ligament], down = laws_[p.ligament];
+    up.set(p.name, v + h);
+    down.set(p.name, v - h);
+    const std::string& tag = base_.ligaments[p.ligament].law;
+    return (lawAt(makeLigamentLaw(tag, up), l, slack_mm).tension_N -
+            lawAt(makeLigamentLaw(tag, down), l, slack_mm).tension_N) /
+           (2 * h);
 }
 
+QueryPoints::QueryPoints(std::vector<CurveQuery>& queries, const Load& load, const std::string& name,
+                         const std::string& unit) {
+    const double first = load.force_sweep ? load.force_min_N : load.moment_min_Nm;
+    const double last = load.force_sweep ? load.force_max_N : load.moment_max_Nm;
+    const double lo = std::min(first, last) - kMomentTolerance_Nm, hi = std::max(first, last) + kMomentTolerance_Nm;
+    for (CurveQuery& q : queries) {
+        if (!(q.sweep >= lo && q.sweep <= hi))
+            throw std::invalid_argument(name + " " + std::to_string(q.sweep) + " " + unit +
+                                        " is outside the model's load range");
+        const int step = loadStepOf(load, q.sweep);
+        if (step >= 0) q.sweep = load.sweepAt(step);  // the step's own value, within the tolerance
+        const auto at = std::find(sweep.begin(), sweep.end(), q.sweep);
+        of_query.push_back(static_cast<size_t>(at - sweep.begin()));
+        if (at == sweep.end()) {
+            sweep.push_back(q.sweep);
+            steps.push_back(step);
+        }
+    }
+}
+
+namespace {
+
+// A two-body model's queries are of its angles.
+std::vector<CurveQuery>& angleQueries(std::vector<CurveQuery>& queries) {
+    for (const CurveQuery& q : queries)
+        if (q.angle == CurveAngle::Response)
+            throw std::invalid_argument("a two-body model's curve gives angles (dtheta_deg, ...), not a response");
+    return queries;
+}
+
+}  // namespace
+
+TwoBodyCurveModel::TwoBodyCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                                     const std::vector<CurveQuery>& queries)
+    : base_(base),
+      parameters_(parameters),
+      system_(base),
+      fitted_(base_, parameters_),
+      queries_(queries),
+      points_(angleQueries(queries_), base_.load, "moment", "N*m") {
+    off_step_.resize(points_.sweep.size());
+}
+
+double TwoBodyCurveModel::startValue(const FitParameter& p) const { return fitted_.startValue(p); }
+
+void TwoBodyCurveModel::apply(const std::vector<double>& values) { fitted_.apply(values, system_.updForces()); }
+
 const Equilibrium& TwoBodyCurveModel::equilibriumOf(size_t query) const {
-    const size_t m = moment_of_[query];
-    return steps_[m] >= 0 ? sweep_.points[steps_[m]].equilibrium : off_step_[m];
+    const size_t m = points_.of_query[query];
+    return points_.steps[m] >= 0 ? sweep_.points[points_.steps[m]].equilibrium : off_step_[m];
 }
 
 // A moment between two load steps, by Newton from the solved step beside it: first the one
@@ -175,7 +201,7 @@ const Equilibrium& TwoBodyCurveModel::equilibriumOf(size_t query) const {
 // (at M = 0 the neutral zone's end toward the moment, where the sweep's chain starts).
 bool TwoBodyCurveModel::solveOffStep(size_t m) {
     const Load& load = base_.load;
-    const double M = moments_[m];
+    const double M = points_.sweep[m];
     int below = -1, above = -1;
     for (int i = 0; i < load.steps; ++i) {
         if (load.momentAt(i) < M) below = i;
@@ -199,8 +225,8 @@ bool TwoBodyCurveModel::solve() {
     ++sweeps_;
     sweep_ = solveSweep(system_, base_.load, base_.solver);
     if (!sweep_.rest.solved) return false;
-    for (size_t m = 0; m < moments_.size(); ++m)
-        if (steps_[m] < 0 && !solveOffStep(m)) return false;
+    for (size_t m = 0; m < points_.sweep.size(); ++m)
+        if (points_.steps[m] < 0 && !solveOffStep(m)) return false;
     values_deg_.resize(queries_.size());
     const double rest_deg = flexionDeg(sweep_.rest.pose.R);
     for (size_t k = 0; k < queries_.size(); ++k) {
@@ -232,7 +258,7 @@ bool TwoBodyCurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
             rest_grad.row(a) = at_rest;
         }
     }
-    std::vector<Eigen::MatrixXd> du(moments_.size());  // per moment, when first needed
+    std::vector<Eigen::MatrixXd> du(points_.sweep.size());  // per moment, when first needed
     for (size_t k = 0; k < queries_.size(); ++k) {
         const CurveQuery& q = queries_[k];
         const auto row = static_cast<Eigen::Index>(k);
@@ -242,7 +268,7 @@ bool TwoBodyCurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
             continue;
         }
         const Equilibrium& e = equilibriumOf(k);
-        Eigen::MatrixXd& d = du[moment_of_[k]];
+        Eigen::MatrixXd& d = du[points_.of_query[k]];
         if (d.size() == 0) d = poseSensitivity(e.pose, q.sweep);
         const Eigen::RowVectorXd g = (angleGradient(q.angle, e.pose).transpose() * H) * kDegPerRad;
         const Eigen::RowVectorXd at_pose = g * d;
@@ -272,21 +298,9 @@ Vector6 TwoBodyCurveModel::wrenchDerivative(const Pose& pose, int k) {
     const Eigen::Vector3d r = pose.R * e.on_moving_mm;
     const Eigen::Vector3d d = r + pose.p_mm - e.on_fixed_mm;
     const double l = d.norm();
-    double dT = 0;
-    if (p.isSlack()) {
-        // T = f(l/l_s − 1): ∂T/∂l_s = −f′·l/l_s² = −(dT/dl)·l/l_s.
-        dT = -e.at(l).stiffness_N_mm * l / e.slack_mm;
-    } else {
-        const double v = values_[k];
-        const double h = kRelativeStep * std::max(std::abs(v), 1e-3);
-        ParameterValues up = laws_[p.ligament], down = laws_[p.ligament];
-        up.set(p.name, v + h);
-        down.set(p.name, v - h);
-        const std::string& tag = base_.ligaments[p.ligament].law;
-        dT = (lawAt(makeLigamentLaw(tag, up), l, e.slack_mm).tension_N -
-              lawAt(makeLigamentLaw(tag, down), l, e.slack_mm).tension_N) /
-             (2 * h);
-    }
+    // Slack lengths need the law's stiffness; the law parameters difference the law.
+    const double dT =
+        fitted_.tensionDerivative(static_cast<size_t>(k), l, e.slack_mm, p.isSlack() ? e.at(l).stiffness_N_mm : 0.0);
     Vector6 w = Vector6::Zero();
     if (dT == 0 || !(l > 0)) return w;
     const Eigen::Vector3d df = -dT * (d / l);
@@ -306,7 +320,7 @@ bool TwoBodyCurveModel::restRuleGradient(Eigen::MatrixXd& g) {
     }
     ++rule_differences_;
     StaticsSolver solver(system_, base_.solver);
-    const std::vector<double> x = values_;
+    const std::vector<double> x = fitted_.values();
     bool ok = true;
     for (size_t k = 0; k < parameters_.size() && ok; ++k) {
         const double h = kRelativeStep * std::max(std::abs(x[k]), 1e-3);

@@ -5,8 +5,10 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "description/ligament_laws.h"
 #include "model/ankle_system.h"
 #include "model/calibration.h"
 #include "model/load_sweep.h"
@@ -56,6 +58,56 @@ std::unique_ptr<CurveModel> makeCurveModel(const ModelDescription& base, const s
 // d angle [rad] / d displacement [δω; δv] of a body at `pose`, with dR = [δω]× R.
 Vector6 angleGradient(CurveAngle a, const Pose& pose);
 
+// What both curve models share: the fitted parameters' current values and each ligament's
+// law parameters, applied in place to a model's forces (JointForces or MultibodyForces,
+// which both take setSlackLength and setLigamentLaw), and the tension's derivative.
+class FittedParameters {
+public:
+    // Throws std::invalid_argument for a parameter the model does not have. Keeps references
+    // to both: they must outlive it.
+    FittedParameters(const ModelDescription& base, const std::vector<FitParameter>& parameters);
+
+    double startValue(const FitParameter& p) const;
+    template <class Forces>
+    void apply(const std::vector<double>& values, Forces& forces) {
+        values_ = values;
+        std::vector<bool> law_changed(base_.ligaments.size(), false);
+        for (size_t k = 0; k < parameters_.size(); ++k) {
+            const FitParameter& p = parameters_[k];
+            if (p.isSlack()) forces.setSlackLength(p.ligament, values[k]);
+            else {
+                laws_[p.ligament].set(p.name, values[k]);
+                law_changed[p.ligament] = true;
+            }
+        }
+        for (size_t i = 0; i < law_changed.size(); ++i)
+            if (law_changed[i])
+                forces.setLigamentLaw(static_cast<int>(i), makeLigamentLaw(base_.ligaments[i].law, laws_[i]));
+    }
+    const std::vector<double>& values() const { return values_; }
+    // ∂T/∂p_k of parameter k's ligament at length l with slack l_s and dT/dl: for the slack
+    // length −(dT/dl)·l/l_s in closed form (every registered law is a function of the strain
+    // l/l_s − 1 only); for a law parameter a central difference of the scalar law at l
+    // (relative step 1e-6).
+    double tensionDerivative(size_t k, double l_mm, double slack_mm, double stiffness_N_mm) const;
+
+private:
+    const ModelDescription& base_;
+    const std::vector<FitParameter>& parameters_;
+    std::vector<ParameterValues> laws_;  // each ligament's current law parameters
+    std::vector<double> values_;
+};
+
+// The distinct sweep values the queries are at, each snapped to the load step it is at
+// (within kMomentTolerance_Nm), and per query its index among them. Throws
+// std::invalid_argument for a value outside the load's range, naming it `name` [unit].
+struct QueryPoints {
+    QueryPoints(std::vector<CurveQuery>& queries, const Load& load, const std::string& name, const std::string& unit);
+    std::vector<double> sweep;
+    std::vector<int> steps;  // a load step's index, or −1: solved off the steps
+    std::vector<size_t> of_query;
+};
+
 class TwoBodyCurveModel final : public CurveModel {
 public:
     // Throws std::invalid_argument for a moment outside the load range or a parameter the
@@ -82,14 +134,10 @@ private:
     ModelDescription base_;
     std::vector<FitParameter> parameters_;
     AnkleSystem system_;
+    FittedParameters fitted_;
     std::vector<CurveQuery> queries_;
-    // The distinct moments queried: a load step's index, or −1 with its own equilibrium.
-    std::vector<double> moments_;
-    std::vector<int> steps_;
-    std::vector<Equilibrium> off_step_;
-    std::vector<size_t> moment_of_;      // per query, its index in moments_
-    std::vector<ParameterValues> laws_;  // each ligament's current law parameters
-    std::vector<double> values_;
+    QueryPoints points_;
+    std::vector<Equilibrium> off_step_;  // per point off the load steps
     SweepResult sweep_;
     std::vector<double> values_deg_;
     int sweeps_ = 0;

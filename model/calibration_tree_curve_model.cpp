@@ -6,82 +6,56 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "description/ligament_laws.h"
-
 namespace ankle {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
-// The relative step of the central differences (law parameters, a singular rest).
+// The relative step of the central differences of a singular rest.
 constexpr double kRelativeStep = 1e-6;
 // A stiffness whose reciprocal condition is below this is singular: a direction nothing holds.
 constexpr double kSingularRcond = 1e-12;
 
 }  // namespace
 
-TreeCurveModel::TreeCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
-                               const std::vector<CurveQuery>& queries)
-    : base_(base), parameters_(parameters), system_(base_), queries_(queries) {
-    const Load& load = base.load;
-    const double first = load.sweepAt(0), last = load.sweepAt(load.steps - 1);
-    const double lo = std::min(first, last) - kMomentTolerance_Nm, hi = std::max(first, last) + kMomentTolerance_Nm;
-    for (CurveQuery& q : queries_) {
+namespace {
+
+// A tree model's queries are of its response.
+std::vector<CurveQuery>& responseQueries(std::vector<CurveQuery>& queries, const MultibodySystem& system) {
+    for (const CurveQuery& q : queries)
         if (q.angle != CurveAngle::Response)
             throw std::invalid_argument(std::string("a tree model's curve gives its response (") +
-                                        system_.responseColumn() + "), not " + curveColumn(q.angle));
-        if (!(q.sweep >= lo && q.sweep <= hi))
-            throw std::invalid_argument(system_.sweepColumn() + " " + std::to_string(q.sweep) +
-                                        " is outside the model's load range");
-        const int step = loadStepOf(load, q.sweep);
-        if (step >= 0) q.sweep = load.sweepAt(step);
-        const auto at = std::find(points_.begin(), points_.end(), q.sweep);
-        point_of_.push_back(static_cast<size_t>(at - points_.begin()));
-        if (at == points_.end()) {
-            points_.push_back(q.sweep);
-            steps_.push_back(step);
-        }
-    }
-    off_step_.resize(points_.size());
-    for (const Ligament& l : base.ligaments) laws_.push_back(l.parameters);
-    for (const FitParameter& p : parameters_) {
-        if (p.ligament < 0 || p.ligament >= static_cast<int>(base.ligaments.size()))
-            throw std::invalid_argument("no ligament " + std::to_string(p.ligament));
-        if (!p.isSlack() && !base.ligaments[p.ligament].parameters.has(p.name))
-            throw std::invalid_argument("ligament " + base.ligaments[p.ligament].name + " has no parameter " + p.name);
-    }
+                                        system.responseColumn() + "), not " + curveColumn(q.angle));
+    return queries;
 }
 
-double TreeCurveModel::startValue(const FitParameter& p) const {
-    return p.isSlack() ? base_.ligaments[p.ligament].slack_value : base_.ligaments[p.ligament].parameters.at(p.name);
+}  // namespace
+
+TreeCurveModel::TreeCurveModel(const ModelDescription& base, const std::vector<FitParameter>& parameters,
+                               const std::vector<CurveQuery>& queries)
+    : base_(base),
+      parameters_(parameters),
+      system_(base_),
+      fitted_(base_, parameters_),
+      queries_(queries),
+      points_(responseQueries(queries_, system_), base_.load, base_.load.force_sweep ? "force" : "moment",
+              base_.load.force_sweep ? "N" : "N*m") {
+    off_step_.resize(points_.sweep.size());
 }
 
-void TreeCurveModel::apply(const std::vector<double>& values) {
-    parameter_values_ = values;
-    MultibodyForces& forces = system_.updForces();
-    std::vector<bool> law_changed(base_.ligaments.size(), false);
-    for (size_t k = 0; k < parameters_.size(); ++k) {
-        const FitParameter& p = parameters_[k];
-        if (p.isSlack()) forces.setSlackLength(p.ligament, values[k]);
-        else {
-            laws_[p.ligament].set(p.name, values[k]);
-            law_changed[p.ligament] = true;
-        }
-    }
-    for (size_t i = 0; i < law_changed.size(); ++i)
-        if (law_changed[i])
-            forces.setLigamentLaw(static_cast<int>(i), makeLigamentLaw(base_.ligaments[i].law, laws_[i]));
-}
+double TreeCurveModel::startValue(const FitParameter& p) const { return fitted_.startValue(p); }
+
+void TreeCurveModel::apply(const std::vector<double>& values) { fitted_.apply(values, system_.updForces()); }
 
 const TreeEquilibrium& TreeCurveModel::equilibriumOf(size_t query) const {
-    const size_t m = point_of_[query];
-    return steps_[m] >= 0 ? sweep_.points[steps_[m]].equilibrium : off_step_[m];
+    const size_t m = points_.of_query[query];
+    return points_.steps[m] >= 0 ? sweep_.points[points_.steps[m]].equilibrium : off_step_[m];
 }
 
 // A sweep value between two load steps, by Newton from the solved step beside it: first
 // the one farther from no load (loaded, where the stiffness is well defined), then the nearer.
 bool TreeCurveModel::solveOffStep(size_t m) {
     const Load& load = base_.load;
-    const double S = points_[m];
+    const double S = points_.sweep[m];
     int below = -1, above = -1;
     for (int i = 0; i < load.steps; ++i) {
         if (load.sweepAt(i) < S) below = i;
@@ -101,8 +75,8 @@ bool TreeCurveModel::solve() {
     ++sweeps_;
     sweep_ = solveTreeSweep(system_, base_.load, base_.solver);
     if (!sweep_.rest.solved) return false;
-    for (size_t m = 0; m < points_.size(); ++m)
-        if (points_[m] != 0 && steps_[m] < 0 && !solveOffStep(m)) return false;
+    for (size_t m = 0; m < points_.sweep.size(); ++m)
+        if (points_.sweep[m] != 0 && points_.steps[m] < 0 && !solveOffStep(m)) return false;
     Configuration rest, at;
     system_.configure(sweep_.rest.q, rest);
     const double rest_value = system_.response(rest);
@@ -149,22 +123,6 @@ Eigen::RowVectorXd TreeCurveModel::responseGradient(const Configuration& c) cons
     return out;
 }
 
-double TreeCurveModel::tensionDerivative(int k, double l) const {
-    const FitParameter& p = parameters_[k];
-    const MultibodyElement& e = system_.forces().elements()[p.ligament];
-    // T = f(l/l_s − 1): ∂T/∂l_s = −f′·l/l_s² = −(dT/dl)·l/l_s.
-    if (p.isSlack()) return -e.at(l).stiffness_N_mm * l / e.slack_mm;
-    const double v = parameter_values_[k];
-    const double h = kRelativeStep * std::max(std::abs(v), 1e-3);
-    ParameterValues up = laws_[p.ligament], down = laws_[p.ligament];
-    up.set(p.name, v + h);
-    down.set(p.name, v - h);
-    const std::string& tag = base_.ligaments[p.ligament].law;
-    return (lawAt(makeLigamentLaw(tag, up), l, e.slack_mm).tension_N -
-            lawAt(makeLigamentLaw(tag, down), l, e.slack_mm).tension_N) /
-           (2 * h);
-}
-
 bool TreeCurveModel::freeSensitivity(const Configuration& c, double sweep, Eigen::MatrixXd& dq) const {
     Eigen::VectorXd Q;
     Eigen::MatrixXd K;
@@ -177,7 +135,8 @@ bool TreeCurveModel::freeSensitivity(const Configuration& c, double sweep, Eigen
     const MultibodyForces& forces = system_.forces();
     for (Eigen::Index k = 0; k < np; ++k) {
         const MultibodyElement& e = forces.elements()[parameters_[k].ligament];
-        const double dT = tensionDerivative(static_cast<int>(k), forces.measure(e, c));
+        const double l = forces.measure(e, c);
+        const double dT = fitted_.tensionDerivative(static_cast<size_t>(k), l, e.slack_mm, e.at(l).stiffness_N_mm);
         if (dT == 0) continue;
         const Eigen::VectorXd grad = forces.pathGradient(e, c);
         for (Eigen::Index i = 0; i < nf; ++i) dQ(i, k) = -dT * grad[free[i]];
@@ -221,7 +180,7 @@ bool TreeCurveModel::restGradient(Eigen::RowVectorXd& g, bool& by_rule) {
     // The rest as solveTreeSweep finds it, alone: the load without its steps.
     Load rest_only = base_.load;
     rest_only.steps = 0;
-    const std::vector<double> x = parameter_values_;
+    const std::vector<double> x = fitted_.values();
     bool ok = true;
     for (Eigen::Index k = 0; k < np && ok; ++k) {
         const double h = kRelativeStep * std::max(std::abs(x[k]), 1e-3);
@@ -246,11 +205,11 @@ bool TreeCurveModel::jacobian(Eigen::MatrixXd& J, bool& rest_by_rule) {
     J.setZero(static_cast<Eigen::Index>(queries_.size()), np);
     Eigen::RowVectorXd rest_grad;
     if (!restGradient(rest_grad, rest_by_rule)) return false;
-    std::vector<Eigen::RowVectorXd> rows(points_.size());  // per point, when first needed
+    std::vector<Eigen::RowVectorXd> rows(points_.sweep.size());  // per point, when first needed
     Configuration c;
     for (size_t k = 0; k < queries_.size(); ++k) {
         if (queries_[k].sweep == 0) continue;  // 0 by definition
-        Eigen::RowVectorXd& row = rows[point_of_[k]];
+        Eigen::RowVectorXd& row = rows[points_.of_query[k]];
         if (row.size() == 0) {
             system_.configure(equilibriumOf(k).q, c);
             Eigen::MatrixXd dq;

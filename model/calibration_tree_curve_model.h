@@ -46,22 +46,16 @@ private:
     Eigen::RowVectorXd responseGradient(const Configuration& c) const;
     // dq_free/dp at the equilibrium q under the sweep's value; false where K is singular.
     bool freeSensitivity(const Configuration& c, double sweep, Eigen::MatrixXd& dq) const;
-    // ∂T/∂p_k of parameter k's ligament at path length l.
-    double tensionDerivative(int k, double l_mm) const;
     bool restGradient(Eigen::RowVectorXd& g, bool& by_rule);
     bool restIsStartSlack() const;
 
     ModelDescription base_;
     std::vector<FitParameter> parameters_;
     MultibodySystem system_;
+    FittedParameters fitted_;
     std::vector<CurveQuery> queries_;
-    // The distinct sweep values queried: a load step's index, or −1 with its own equilibrium.
-    std::vector<double> points_;
-    std::vector<int> steps_;
-    std::vector<TreeEquilibrium> off_step_;
-    std::vector<size_t> point_of_;       // per query, its index in points_
-    std::vector<ParameterValues> laws_;  // each ligament's current law parameters
-    std::vector<double> parameter_values_;
+    QueryPoints points_;
+    std::vector<TreeEquilibrium> off_step_;  // per point off the load steps
     TreeSweep sweep_;
     std::vector<double> values_;
     int sweeps_ = 0;
