@@ -16,6 +16,7 @@
 #include "model/multibody_statics.h"
 #include "model/pose_angles.h"
 #include "model/rest_strain.h"
+#include "model/tree_rest_strain.h"
 #include "xml/model_writer.h"
 
 namespace ankle {
@@ -135,11 +136,31 @@ int writeOutputs(const std::string& out_dir, const std::string& csv, const std::
     return 0;
 }
 
+// A rest-strain solve's outcome: on stdout where it solved, else its cause on stderr.
+bool reportRestStrains(const ModelDescription& model, bool solved, const std::string& detail, int iterations,
+                       double residual) {
+    if (!solved) {
+        std::fprintf(stderr, "%s: %s\n", model.source_file.c_str(), detail.c_str());
+        return false;
+    }
+    std::printf("rest strains held at the rest: slack lengths solved in %d Newton steps (residual %.2e)\n", iterations,
+                residual);
+    return true;
+}
+
 // Any other tree of bodies, by the general statics.
 int runTreeSolve(const ModelDescription& model, const std::string& out_dir, const std::string& write_model,
                  bool figure) {
-    const MultibodySystem system(model);
-    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
+    MultibodySystem system(model);
+    Eigen::VectorXd start = system.start();
+    if (hasRestStrains(model)) {
+        // As on the two-body path: the rest-strain slack lengths first, solved with their
+        // rest, which the sweep starts from.
+        const TreeRestStrainSolution rs = solveTreeRestStrains(system);
+        if (!reportRestStrains(model, rs.solved, rs.detail, rs.iterations, rs.residual)) return 3;
+        start = rs.q;
+    }
+    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver, start);
     printTreeSummary(system, sweep);
     const ResponseTable table = treeResponseTable(system, sweep);
     const std::optional<ModelImage> image = figure ? std::optional(drawTreeModel(system, sweep)) : std::nullopt;
@@ -160,12 +181,7 @@ int runSolve(const std::string& model_path, const std::string& out_dir, const st
     if (hasRestStrains(model)) {
         // The rest-strain slack lengths first, solved jointly with their rest.
         const RestStrainSolution rs = solveRestStrains(system, model);
-        if (!rs.solved) {
-            std::fprintf(stderr, "%s: %s\n", model.source_file.c_str(), rs.detail.c_str());
-            return 3;
-        }
-        std::printf("rest strains held at the rest: slack lengths solved in %d Newton steps (residual %.2e)\n",
-                    rs.iterations, rs.residual);
+        if (!reportRestStrains(model, rs.solved, rs.detail, rs.iterations, rs.residual)) return 3;
     }
     const SweepResult sweep = solveSweep(system, model.load, model.solver);
     printSummary(model, sweep);

@@ -60,6 +60,9 @@ public:
     // rather than the kind computing them: then they cannot be recomputed from a record,
     // so even compact records keep them.
     virtual bool solvesSlack() const { return false; }
+    // Whether the study solves them on tree models too (the general statics), where it
+    // solves them at all.
+    virtual bool solvesSlackOnTrees() const { return false; }
     // Appends one request per variant.
     virtual void requests(const ApproachDescription& a, const ApproachInput& in,
                           std::vector<SlackRequest>& out) const = 0;

@@ -202,10 +202,6 @@ void checkLigament(const Checker& c, NameSpace& names, const Ligament& l) {
     c.lawParameters(l, who);
     if (!(referenceLength(model, l) > 1e-9)) c.fail(l.line, who + " has zero length at the reference pose");
     c.inRange(slackParameter(l.slack_kind), l.slack_value, l.line, who);
-    if (l.slack_kind == SlackKind::RestStrain && !fitsTwoBodyPath(model))
-        c.fail(l.line, who +
-                           ": rest_strain is solved for two-body models only (give slack_factor, slack_length "
-                           "or reference_strain)");
 }
 
 void checkSpherePlane(const Checker& c, const ContactPair& p, const std::string& who) {

@@ -22,6 +22,7 @@ add_library(ankle_model
   neutral_zone.cpp
   rest_location.cpp
   rest_strain.cpp
+  tree_rest_strain.cpp
   calibration_parameters.cpp
   calibration_curve_model.cpp
   calibration_nlp.cpp

@@ -42,7 +42,7 @@ Pose Pose::displaced(const Vector6& d) const {
 }
 
 JointForces::JointForces(const ModelDescription& model) {
-    planar_ = planarModel(model);
+    if (!model.joints.empty()) joint_type_ = model.joints.front().type;
     sweep_axis_ = model.load.sweep_axis.normalized();
     constant_moment_Nmm_ = kNmmPerNm * model.load.constant_moment_Nm;
     constant_force_N_ = model.load.constant_force_N;

@@ -93,7 +93,8 @@ public:
 
     // The external load at sweep moment M [N·m]: moment [N·mm] and force [N] in the fixed frame.
     Vector6 externalWrench(double sweep_moment_Nm) const;
-    bool planar() const { return planar_; }
+    // The joint's type (description/joint_types.h): what its zone is reported in.
+    JointType jointType() const { return joint_type_; }
 
     void evaluate(const Pose& pose, double sweep_moment_Nm, ForceEvaluation& out, bool with_derivative) const;
     ElementReport report(const CentralElement& e, const Pose& pose) const;
@@ -106,7 +107,7 @@ public:
 private:
     std::vector<CentralElement> elements_;  // ligaments first, then contacts
     int ligament_count_ = 0;
-    bool planar_ = true;
+    JointType joint_type_ = JointType::Planar;
     Eigen::Vector3d sweep_axis_;
     Eigen::Vector3d constant_moment_Nmm_;
     Eigen::Vector3d constant_force_N_;

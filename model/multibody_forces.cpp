@@ -98,6 +98,33 @@ double MultibodyForces::measure(const MultibodyElement& e, const Configuration& 
     return m;
 }
 
+void MultibodyForces::measureGradient(const MultibodyElement& e, const Configuration& c, Eigen::VectorXd& grad) const {
+    const int n = kinematics_.coordinateCount();
+    grad.setZero(n);
+    const auto pointJacobian = [&](const BodyPoint& p, const Eigen::Vector3d& x, bool direction) {
+        Matrix3X J = Matrix3X::Zero(3, n);
+        kinematics_.jacobian(c, p.body, x, direction, kinematics_.path(p.body), J);
+        return J;
+    };
+    if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane) {
+        // m = (x_c − x_p)·n̂, n̂ turning with the plane's body.
+        const Eigen::Vector3d xc = location(e.points[0], c), xp = location(e.points[1], c);
+        const Eigen::Vector3d normal = c.bodies[e.points[1].body].R * e.normal_local;
+        grad.noalias() +=
+            (pointJacobian(e.points[0], xc, false) - pointJacobian(e.points[1], xp, false)).transpose() * normal;
+        grad.noalias() += pointJacobian(e.points[1], normal, true).transpose() * (xc - xp);
+        return;
+    }
+    // m = Σ |x_{s+1} − x_s|, ∂m/∂x_s = u_{s−1} − u_s.
+    const std::size_t np = e.points.size();
+    for (std::size_t s = 0; s + 1 < np; ++s) {
+        const Eigen::Vector3d a = location(e.points[s], c), b = location(e.points[s + 1], c);
+        const Eigen::Vector3d u = (b - a).normalized();
+        grad.noalias() += pointJacobian(e.points[s + 1], b, false).transpose() * u;
+        grad.noalias() -= pointJacobian(e.points[s], a, false).transpose() * u;
+    }
+}
+
 ElementReport MultibodyForces::report(const MultibodyElement& e, const Configuration& c) const {
     const double m = measure(e, c);
     return elementReport(e.kind, m, e.at(m), e.slack_mm, e.hertz);

@@ -69,6 +69,11 @@ public:
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
     ElementReport report(const MultibodyElement& e, const Configuration& c) const;
+    // ∂m/∂q over every coordinate (resized to them) of the element's measure.
+    void measureGradient(const MultibodyElement& e, const Configuration& c, Eigen::VectorXd& grad) const;
+    // A ligament's slack length, for the solves that find it with the configuration
+    // (model/tree_rest_strain.h).
+    void setSlackLength(int ligament, double slack_mm) { elements_.at(ligament).slack_mm = slack_mm; }
     // A point of the model in the fixed frame.
     Eigen::Vector3d location(const BodyPoint& p, const Configuration& c) const {
         return c.bodies[p.body].toFixed(p.local_mm);

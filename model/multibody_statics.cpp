@@ -189,12 +189,17 @@ TreeEquilibrium step(const MultibodySystem& system, const SolverSettings& settin
 }  // namespace
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings) {
+    return solveTreeSweep(system, load, settings, system.start());
+}
+
+TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings,
+                         const Eigen::VectorXd& start) {
     TreeSweep out;
     // The rest may start where nothing is loaded yet: a larger budget than a load step's.
     // Where the reference itself is an equilibrium (strain-free, nothing loaded) it is the
     // rest, taken before any step: defined by the model, not by the solver's path, and the
     // two-body path's rest wherever its neutral zone is a point (the planar ankle's is).
-    out.rest = solveTree(system, system.start(), 0.0, settings, 10 * settings.max_newton_iterations);
+    out.rest = solveTree(system, start, 0.0, settings, 10 * settings.max_newton_iterations);
     out.points.resize(load.steps);
     for (int i = 0; i < load.steps; ++i) out.points[i].sweep = load.sweepAt(i);
     if (!out.rest.solved) {

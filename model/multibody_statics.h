@@ -44,5 +44,9 @@ TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& 
                           const SolverSettings& settings, int max_iterations);
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings);
+// The same with the rest sought from `start`: a rest already found (model/tree_rest_strain.h's,
+// whose slack lengths hold their strains there).
+TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings,
+                         const Eigen::VectorXd& start);
 
 }  // namespace ankle

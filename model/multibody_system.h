@@ -29,6 +29,9 @@ public:
     const ModelDescription& description() const { return model_; }
     const TreeKinematics& kinematics() const { return kinematics_; }
     const MultibodyForces& forces() const { return forces_; }
+    // The ligaments' slack lengths as a solve sets them (model/tree_rest_strain.h); the
+    // Simbody force element reads the same forces.
+    void setSlackLength(int ligament, double slack_mm) { forces_.setSlackLength(ligament, slack_mm); }
 
     // The coordinates the statics solve for: all but the held ones.
     const std::vector<int>& freeCoordinates() const { return free_; }

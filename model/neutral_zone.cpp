@@ -16,11 +16,11 @@ const ZoneRange* NeutralZone::range(const std::string& name) const {
     return nullptr;
 }
 
-NeutralZone pointZone(const Pose& rest, bool free_joint) {
+NeutralZone pointZone(const Pose& rest, JointType joint) {
     NeutralZone z;
     z.rest = rest;
-    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
-    const std::vector<double> c = zoneCoordinates(rest, free_joint);
+    const std::vector<std::string> names = zoneCoordinateNames(joint);
+    const std::vector<double> c = zoneCoordinates(rest, joint);
     for (size_t k = 0; k < names.size(); ++k) z.ranges.push_back(ZoneRange{names[k], c[k], c[k], rest, rest});
     return z;
 }
@@ -31,8 +31,8 @@ namespace {
 constexpr double kInteriorDepth_mm = 1e-9;
 
 NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& start, BarrierPath path) {
-    const bool free_joint = !loads.forces().planar();
-    NeutralZone zone = pointZone(found, free_joint);
+    const JointType joint = loads.forces().jointType();
+    NeutralZone zone = pointZone(found, joint);
     ZoneBarrier barrier(loads, start, path);
     const int m = barrier.constraints();
 
@@ -53,14 +53,14 @@ NeutralZone bound(const GeneralizedLoads& loads, const Pose& found, const Pose& 
     if (!has_interior) return zone;
 
     zone.exists = true;
-    const std::vector<std::string> names = zoneCoordinateNames(free_joint);
+    const std::vector<std::string> names = zoneCoordinateNames(joint);
     for (size_t k = 0; k < names.size(); ++k) {
         ZoneRange& r = zone.ranges[k];
         for (const double sign : {1.0, -1.0}) {
             Pose p = interior;
             barrier.setGoal(ZoneBarrier::Goal::Coordinate, static_cast<int>(k), sign);
             if (!followPath(barrier, p, m / 1.0, 1e-8, zone.newton_steps)) zone.bounded = false;
-            const double value = zoneCoordinates(p, free_joint)[k];
+            const double value = zoneCoordinates(p, joint)[k];
             if (sign > 0) {
                 r.lo = value;
                 r.lo_pose = p;

@@ -57,7 +57,7 @@ struct NeutralZone {
 };
 
 // A rest that is a unique point: every range is zero-width at `rest`.
-NeutralZone pointZone(const Pose& rest, bool free_joint);
+NeutralZone pointZone(const Pose& rest, JointType joint);
 
 // The zone about `found`, an unloaded pose, and the rest rule's pose nearest `start`.
 NeutralZone neutralZone(const GeneralizedLoads& loads, const Pose& found, const Pose& start,

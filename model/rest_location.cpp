@@ -20,7 +20,7 @@ void certifyUnloaded(const StaticsSolver& solver, Equilibrium& e) {
 RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
     const JointForces& forces = solver.loads().forces();
     const double tolerance = solver.settings().tolerance;
-    const bool free_joint = !forces.planar();
+    const JointType joint = forces.jointType();
     RestLocation out;
     const bool load_free = loadFree(forces, 0.0);
     const int max_newton = solver.settings().max_newton_iterations;
@@ -72,7 +72,7 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
         if (!unloaded && !e.solved) return out;
     }
     if (!unloaded) {
-        out.zone = pointZone(out.equilibrium.pose, free_joint);
+        out.zone = pointZone(out.equilibrium.pose, joint);
         return out;
     }
     const int iterations = out.equilibrium.iterations;
@@ -81,7 +81,7 @@ RestLocation solveRest(StaticsSolver& solver, const Pose& start) {
         // Nothing holds the segment: the found pose is an exact equilibrium, but no rule
         // can pick a rest from an unbounded set; the sweep's failures will say neutral.
         const Pose found = out.equilibrium.pose;
-        out.zone = pointZone(found, free_joint);
+        out.zone = pointZone(found, joint);
         out.zone.exists = true;
         out.zone.bounded = false;
         certifyUnloaded(solver, out.equilibrium);

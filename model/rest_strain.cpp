@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "model/generalized_loads.h"
+#include "model/rest_strain_iteration.h"
 
 namespace ankle {
 namespace {
@@ -101,14 +103,9 @@ RestStrainFailure physicalCause(const JointForces& forces, const MotionMap& H, c
         push.push_back(H.transpose() * unit);
         w -= -e.at(d.norm()).tension_N * (e.hertz.ball_in_socket ? -1.0 : 1.0) * push.back();
     }
-    if (push.empty()) return RestStrainFailure::ContactsWouldPull;
     Eigen::MatrixXd N(n, static_cast<int>(push.size()));
     for (size_t c = 0; c < push.size(); ++c) N.col(static_cast<int>(c)) = push[c];
-    const Eigen::VectorXd lambda = N.completeOrthogonalDecomposition().solve(-Eigen::VectorXd(w));
-    const double unbalanced = (Eigen::VectorXd(w) + N * lambda).norm();
-    if (unbalanced > 1e-6 * std::max(1.0, w.norm())) return RestStrainFailure::LigamentsUnbalanced;
-    if (lambda.minCoeff() < -1e-9 * std::max(1.0, lambda.norm())) return RestStrainFailure::ContactsWouldPull;
-    return RestStrainFailure::NoConvergence;  // pushing contacts could hold them: a rest the solve did not reach
+    return contactCause(Eigen::VectorXd(w), N);
 }
 
 }  // namespace
@@ -121,6 +118,33 @@ const char* restStrainFailureName(RestStrainFailure failure) {
         case RestStrainFailure::NoConvergence: return "no_convergence";
     }
     return "";
+}
+
+RestStrainFailure contactCause(const Eigen::VectorXd& w, const Eigen::MatrixXd& push) {
+    if (push.cols() == 0) return RestStrainFailure::ContactsWouldPull;
+    const Eigen::VectorXd lambda = push.completeOrthogonalDecomposition().solve(-w);
+    const double unbalanced = (w + push * lambda).norm();
+    if (unbalanced > 1e-6 * std::max(1.0, w.norm())) return RestStrainFailure::LigamentsUnbalanced;
+    if (lambda.minCoeff() < -1e-9 * std::max(1.0, lambda.norm())) return RestStrainFailure::ContactsWouldPull;
+    return RestStrainFailure::NoConvergence;  // pushing contacts could hold them: a rest the solve did not reach
+}
+
+std::string restStrainFailureDetail(RestStrainFailure& failure, double residual_norm, int iterations) {
+    char residual[32];
+    std::snprintf(residual, sizeof residual, "%.3g", residual_norm);
+    const std::string where = std::string(" (no rest found within 90° and 10 mm of the reference pose: residual ") +
+                              residual + " after " + std::to_string(iterations) + " steps)";
+    switch (failure) {
+        case RestStrainFailure::ContactsWouldPull:
+            return "the contacts would have to pull to hold these rest strains" + where;
+        case RestStrainFailure::LigamentsUnbalanced:
+            return "the ligaments cannot be balanced at these rest strains: where the search came nearest a rest, no "
+                   "contact force along the contacts' lines holds them" +
+                   where;
+        default:
+            failure = RestStrainFailure::NoConvergence;
+            return "the joint solve of the rest strains did not converge" + where;
+    }
 }
 
 bool hasRestStrains(const ModelDescription& model) {
@@ -142,37 +166,11 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const ModelDescription&
 
 namespace {
 
-// One iteration's end: where it stopped, and whether it stopped because its steps ran out
-// (else: it converged, or no step reduced |G|, or the numbers went non-finite).
-struct Iterate {
-    Pose q;
-    GenVector g;
-    GenMatrix J;
-    bool solved = false;
-    bool out_of_steps = false;
-    int steps = 0;
-};
+using Iterate = RestStrainIterate<Pose, GenVector, GenMatrix>;
 
-// Iterates from `start` until |G| < tolerance, `max_steps` steps, or `step` (which moves
-// `it` and says whether it could) finds no step.
 template <class Step>
 Iterate iterateFrom(RestStrainResidual& G, const Pose& start, int max_steps, double tolerance, Step&& step) {
-    Iterate it;
-    it.q = start;
-    G.at(it.q, it.g, &it.J);
-    for (;; ++it.steps) {
-        if (!it.g.allFinite()) break;
-        if (GeneralizedLoads::residualNorm(it.g) < tolerance) {
-            it.solved = true;
-            break;
-        }
-        if (it.steps >= max_steps) {
-            it.out_of_steps = true;
-            break;
-        }
-        if (!step(it)) break;
-    }
-    return it;
+    return iterateRestStrainFrom<Iterate>(G, start, max_steps, tolerance, std::forward<Step>(step));
 }
 
 // Moves `it` to `p` if p is within the rest range and |G(p)|² < below (with G's Jacobian
@@ -294,28 +292,11 @@ RestStrainSolution solveRestStrains(AnkleSystem& system, const std::vector<int>&
     out.residual = GeneralizedLoads::residualNorm(g);
     for (int i = 0; i < forces.ligamentCount(); ++i) out.slack_mm.push_back(forces.ligament(i).slack_mm);
     if (out.solved) return out;
-    char residual[32];
-    std::snprintf(residual, sizeof residual, "%.3g", out.residual);
-    const std::string where = std::string(" (no rest found within 90° and 10 mm of the reference pose: residual ") +
-                              residual + " after " + std::to_string(out.iterations) + " steps)";
     // The steps ran out (or numbers went non-finite): no convergence. Otherwise every
     // iteration stalled: why, at the pose nearest a root.
     const bool converging = !g.allFinite() || best.out_of_steps;
     out.failure = converging ? RestStrainFailure::NoConvergence : physicalCause(forces, loads.motionMap(), q, g);
-    switch (out.failure) {
-        case RestStrainFailure::ContactsWouldPull:
-            out.detail = "the contacts would have to pull to hold these rest strains" + where;
-            break;
-        case RestStrainFailure::LigamentsUnbalanced:
-            out.detail =
-                "the ligaments cannot be balanced at these rest strains: where the search came nearest a rest, no "
-                "contact force along the contacts' lines holds them" +
-                where;
-            break;
-        default:
-            out.failure = RestStrainFailure::NoConvergence;
-            out.detail = "the joint solve of the rest strains did not converge" + where;
-    }
+    out.detail = restStrainFailureDetail(out.failure, out.residual, out.iterations);
     return out;
 }
 

@@ -16,6 +16,7 @@
 // segment is flipped or dislocated.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ enum class RestStrainFailure { None, ContactsWouldPull, LigamentsUnbalanced, NoC
 // "contacts_would_pull", "ligaments_unbalanced", "no_convergence" (the study's reject
 // reasons); "" for None.
 const char* restStrainFailureName(RestStrainFailure failure);
+
+// The cause where every iteration stalled, from w, the residual of everything but the
+// contacts, and the columns of `push`, each contact's generalized force per unit of its
+// push: no pushing forces balance w (LigamentsUnbalanced), or only with one pulling
+// (ContactsWouldPull), else NoConvergence. Both the two-body and the tree solves ask it.
+RestStrainFailure contactCause(const Eigen::VectorXd& w, const Eigen::MatrixXd& push);
+
+// The failure in words, with the residual and the steps taken; any failure but the two
+// physical causes is reported (and left) as NoConvergence.
+std::string restStrainFailureDetail(RestStrainFailure& failure, double residual, int iterations);
 
 struct RestStrainSolution {
     bool solved = false;

@@ -29,7 +29,10 @@ std::vector<Limit> zoneLimits(const JointForces& forces) {
 }  // namespace
 
 ZoneBarrier::ZoneBarrier(const GeneralizedLoads& loads, const Pose& start, BarrierPath path)
-    : H_(loads.motionMap()), n_(loads.dofs()), free_(!loads.forces().planar()), limits_(zoneLimits(loads.forces())) {
+    : H_(loads.motionMap()),
+      n_(loads.dofs()),
+      limits_(zoneLimits(loads.forces())),
+      coordinates_(zoneCoordinateSpecs(loads.forces().jointType())) {
     planar_ = path == BarrierPath::Fast && loads.planarPath();
     for (const CentralElement& e : loads.forces().elements()) {
         moving_points_.push_back(e.on_moving_mm);
@@ -121,7 +124,7 @@ Pose ZoneBarrier::displaced(const Pose& pose, const BigVector& step) const {
 double ZoneBarrier::objective(const Pose& pose, double s) const {
     switch (goal_) {
         case Goal::PhaseOne: return s;
-        case Goal::Coordinate: return sign_ * zoneCoordinate(pose, coordinate_);
+        case Goal::Coordinate: return sign_ * zoneCoordinate(pose, coordinates_[static_cast<std::size_t>(coordinate_)]);
         case Goal::Distance: {
             double sum = 0;
             const bool in_plane = inPlane(pose);

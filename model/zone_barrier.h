@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "description/joint_types.h"
 #include "model/distance_derivatives.h"
 #include "model/generalized_loads.h"
 
@@ -81,9 +82,9 @@ private:
 
     const MotionMap& H_;
     int n_;
-    bool free_;
     bool planar_ = false;  // the planar fast path applies (planarBarrier())
     std::vector<Limit> limits_;
+    std::vector<CoordinateSpec> coordinates_;  // what a Goal::Coordinate's index names (model/zone_coordinates.h)
     std::vector<Eigen::Vector3d> moving_points_, start_points_;
     Goal goal_ = Goal::PhaseOne;
     int coordinate_ = 0;

@@ -3,27 +3,46 @@
 #include "model/pose_angles.h"
 
 namespace ankle {
+namespace {
 
-std::vector<std::string> zoneCoordinateNames(bool free_joint) {
-    if (!free_joint) return {"theta_deg", "x_mm", "y_mm"};
-    return {"theta_deg", "x_mm", "y_mm", "inversion_deg", "internal_rotation_deg", "z_mm"};
-}
+std::string reportedName(const CoordinateSpec& c) { return c.name + "_" + c.unit(); }
 
-double zoneCoordinate(const Pose& pose, int k) {
-    switch (k) {
-        case 0: return flexionDeg(pose.R);
-        case 1: return pose.p_mm.x();
-        case 2: return pose.p_mm.y();
-        case 3: return inversionDeg(pose.R);
-        case 4: return internalRotationDeg(pose.R);
-        default: return pose.p_mm.z();
+// A rotation by its angle of the z–x–y sequence, a translation along its axis of the
+// fixed frame.
+double valueAt(const Pose& pose, const CoordinateSpec& c) {
+    if (!c.rotation) return pose.p_mm[c.axis];
+    switch (c.axis) {
+        case 0: return inversionDeg(pose.R);
+        case 1: return internalRotationDeg(pose.R);
+        default: return flexionDeg(pose.R);
     }
 }
 
-std::vector<double> zoneCoordinates(const Pose& pose, bool free_joint) {
-    std::vector<double> out;
-    for (int k = 0; k < (free_joint ? 6 : 3); ++k) out.push_back(zoneCoordinate(pose, k));
+}  // namespace
+
+std::vector<CoordinateSpec> zoneCoordinateSpecs(JointType type) {
+    const JointTypeSpec& spec = jointTypeSpec(type);
+    std::vector<std::string> order = {"theta_deg", "x_mm", "y_mm"};
+    order.insert(order.end(), spec.extra_reported.begin(), spec.extra_reported.end());
+    std::vector<CoordinateSpec> out;
+    for (const std::string& name : order)
+        for (const CoordinateSpec& c : spec.coordinates)
+            if (reportedName(c) == name) out.push_back(c);
     return out;
 }
+
+std::vector<std::string> zoneCoordinateNames(JointType type) {
+    std::vector<std::string> out;
+    for (const CoordinateSpec& c : zoneCoordinateSpecs(type)) out.push_back(reportedName(c));
+    return out;
+}
+
+std::vector<double> zoneCoordinates(const Pose& pose, JointType type) {
+    std::vector<double> out;
+    for (const CoordinateSpec& c : zoneCoordinateSpecs(type)) out.push_back(valueAt(pose, c));
+    return out;
+}
+
+double zoneCoordinate(const Pose& pose, const CoordinateSpec& coordinate) { return valueAt(pose, coordinate); }
 
 }  // namespace ankle

@@ -32,6 +32,7 @@ ankle_test(test_unloaded_pose test_unloaded_pose.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_distance_derivatives test_distance_derivatives.cpp LIBS ankle_model)
 ankle_test(test_zone_barrier test_zone_barrier.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_rest_strain test_rest_strain.cpp LIBS ankle_model ankle_xml)
+ankle_test(test_tree_rest_strain test_tree_rest_strain.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration test_calibration.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_curve_model test_calibration_curve_model.cpp LIBS ankle_model ankle_xml)
 ankle_test(test_calibration_parameters test_calibration_parameters.cpp LIBS ankle_model ankle_xml)
@@ -73,6 +74,9 @@ if(Python3_Interpreter_FOUND)
                    --model ${PROJECT_SOURCE_DIR}/xml/planar_ankle.xml)
   add_test(NAME cli_study_interrupt
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_study_interrupt.py --ankle $<TARGET_FILE:ankle>)
+  add_test(NAME cli_tree_rest_strain
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tree_rest_strain.py --ankle $<TARGET_FILE:ankle>
+                   --model ${PROJECT_SOURCE_DIR}/xml/ankle_subtalar.xml)
   set_tests_properties(cli_invalid_inputs cli_solver_failures cli_study_interrupt PROPERTIES TIMEOUT 600)
   # The statistics, --precision and the sensitivity analysis through the command line.
   add_test(NAME cli_statistics

@@ -13,6 +13,7 @@
 #include "model/load_sweep.h"
 #include "model/multibody_statics.h"
 #include "model/pose_angles.h"
+#include "support/split_calcaneus.h"
 #include "xml/model_reader.h"
 #include "xml/model_writer.h"
 
@@ -34,35 +35,8 @@ ModelDescription prestrainedAnkle() {
 
 // The same with the calcaneus a body of its own, welded to the talus: the tibiocalcaneal
 // and calcaneofibular ligaments insert on it.
-// A two-body ankle's talus_calcaneus as two bodies, the calcaneus on a `subtalar` joint of
-// `type` at `centre_mm`; the ligaments named in `calcaneal` attach to the calcaneus, every
-// other point to the talus, and the load acts on the calcaneus.
-ModelDescription withCalcaneus(ModelDescription m, JointType type, const Eigen::Vector3d& centre_mm,
-                               const std::vector<std::string>& calcaneal) {
-    m.bodies[1].name = "talus";
-    m.bodies.push_back({"calcaneus", false, 0});
-    m.joints.front().child = "talus";
-    Joint sub;
-    sub.name = "subtalar";
-    sub.type = type;
-    sub.parent = "talus";
-    sub.child = "calcaneus";
-    sub.centre_mm = centre_mm;
-    m.joints.push_back(sub);
-    for (Ligament& l : m.ligaments) {
-        const bool on_calcaneus = std::find(calcaneal.begin(), calcaneal.end(), l.name) != calcaneal.end();
-        for (Attachment* a : {&l.origin, &l.insertion})
-            if (a->body == "talus_calcaneus") a->body = on_calcaneus ? "calcaneus" : "talus";
-    }
-    for (ContactPair& c : m.contacts)
-        for (Sphere* s : {&c.first, &c.second})
-            if (s->body == "talus_calcaneus") s->body = "talus";
-    m.load.body = "calcaneus";
-    return m;
-}
-
 ModelDescription weldedCalcaneus() {
-    ModelDescription m = withCalcaneus(prestrainedAnkle(), JointType::Weld, {0, -24, 0}, {"TC", "CF"});
+    ModelDescription m = test::withCalcaneus(prestrainedAnkle(), JointType::Weld, {0, -24, 0}, {"TC", "CF"});
     m.joints.front().name = "talocrural";
     validateModel(m);
     return m;
@@ -241,8 +215,8 @@ TEST(Multibody, ViaPointPathStiffnessIsTheDerivativeOfItsForces) {
 // A spatial model: the ankle's free joint, a calcaneus on a free subtalar joint, a via
 // point and a sphere on a plane, a moment about x and a constant force.
 ModelDescription spatialTree() {
-    ModelDescription m = withCalcaneus(readModelFile(std::string(ANKLE_SOURCE_DIR) + "/xml/ankle_3d.xml"),
-                                       JointType::Free, {2, -24, 3}, {"TC"});
+    ModelDescription m = test::withCalcaneus(readModelFile(std::string(ANKLE_SOURCE_DIR) + "/xml/ankle_3d.xml"),
+                                             JointType::Free, {2, -24, 3}, {"TC"});
     for (Ligament& l : m.ligaments) {
         l.slack_kind = SlackKind::Factor;
         l.slack_value = 0.95;

@@ -46,13 +46,14 @@ TEST_P(ZoneBarrierTest, ACoordinatesPathEndsOnTheBoundary) {
     Pose interior;
     int steps = 0;
     ASSERT_TRUE(interiorPoint(barrier, interior, steps));
+    const CoordinateSpec theta = zoneCoordinateSpecs(JointType::Planar)[0];
     for (const double sign : {1.0, -1.0}) {
         Pose p = interior;
         barrier.setGoal(ZoneBarrier::Goal::Coordinate, 0, sign);  // flexion: lowest, then highest
         ASSERT_TRUE(followPath(barrier, p, barrier.constraints(), 1e-8, steps));
         EXPECT_LE(barrier.maxLimit(p), 0);
         EXPECT_GT(barrier.maxLimit(p), -1e-6);  // within the path's gap of a constraint
-        EXPECT_LT(sign * zoneCoordinate(p, 0), sign * zoneCoordinate(interior, 0) - 1.0);
+        EXPECT_LT(sign * zoneCoordinate(p, theta), sign * zoneCoordinate(interior, theta) - 1.0);
     }
 }
 

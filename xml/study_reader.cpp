@@ -90,11 +90,6 @@ private:
     void readReferencePrestrain(const XMLElement& e, StudyDescription& s) const {
         const KindSpec& spec = referencePrestrainSpec();
         xml::checkAttributes(file_, e, {"rest_strain_min", "rest_strain_max"});
-        if (!fitsTwoBodyPath(s.base))
-            xml::fail(file_, e,
-                      "<reference_prestrain> solves rest strains, which the study does on two-body models only (the "
-                      "base model '" +
-                          s.base_model_file + "' takes the general statics)");
         xml::checkChildren(file_, e, {});
         double v[2];
         for (int k = 0; k < 2; ++k) {
@@ -161,12 +156,12 @@ private:
         if (!kind) xml::fail(file_, e, "approach '" + a.name + "' has no kind: give one of " + tags);
         const KindSpec& spec = kind->spec();
         a.kind = spec.tag;
-        if (kind->solvesSlack() && !fitsTwoBodyPath(base))
+        if (kind->solvesSlack() && !kind->solvesSlackOnTrees() && !fitsTwoBodyPath(base))
             xml::fail(
                 file_, e,
                 "approach '" + a.name + "' (" + spec.tag +
                     ") solves for its slack lengths, which the study does on two-body models only (this base model "
-                    "takes the general statics): give slack_factor, reference_strain or random");
+                    "takes the general statics): give slack_factor, reference_strain, random or rest_strain");
         checkApproachAttributes(e, *kind, a.name);
         if (!kind->generators().empty()) a.generator = xml::requiredString(file_, e, spec.tag.c_str());
         for (const ParameterSpec& p : spec.parameters)

@@ -3,11 +3,24 @@
 #include "app/study/variant_sweep.h"
 #include "description/validate.h"
 #include "model/rest_strain.h"
+#include "model/tree_rest_strain.h"
 
 namespace ankle {
 
 Curve baseModelResponse(const StudyDescription& study) {
-    if (!fitsTwoBodyPath(study.base)) return solveTreeVariant(study.base).curve;
+    if (!fitsTwoBodyPath(study.base)) {
+        if (!hasRestStrains(study.base)) return solveTreeVariant(study.base).curve;
+        // As on the two-body path below: the rest strains solved first, the sweep from that rest.
+        MultibodySystem system(study.base);
+        const TreeRestStrainSolution rs = solveTreeRestStrains(system);
+        if (!rs.solved) return {};
+        ModelDescription solved = study.base;
+        for (std::size_t i = 0; i < solved.ligaments.size(); ++i) {
+            solved.ligaments[i].slack_kind = SlackKind::Length;
+            solved.ligaments[i].slack_value = rs.slack_mm[i];
+        }
+        return solveTreeVariant(solved, rs.q).curve;
+    }
     AnkleSystem system(study.base);
     // Rest-strain slack lengths are solved with the rest, as `ankle solve` does (the
     // description's value is only a start), and the sweep leaves from that rest.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "app/study/base_response.h"
@@ -13,6 +14,7 @@
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
 #include "model/rest_strain.h"
+#include "model/tree_rest_strain.h"
 
 namespace ankle {
 namespace {
@@ -222,18 +224,40 @@ bool CandidateEvaluator::solveTwoBody(AnkleSystem& system, CandidateRecord& rec,
     return true;
 }
 
-bool CandidateEvaluator::solveTree(const CandidateRecord& rec, const SlackRequest* request, VariantOutcome& out) {
+bool CandidateEvaluator::solveTree(CandidateRecord& rec, const SlackRequest* request, VariantOutcome& out) {
     ModelDescription model = rec.model;
+    const int n_lig = static_cast<int>(model.ligaments.size());
+    // The targets of a rest-strain solve: an approach's, or the reference's drawn ones.
+    const std::vector<double>* rest_strain = request ? nullptr : &rec.rest_strain_target;
     if (request) {
-        // The study refuses the approaches that solve for their slack lengths on this path
-        // (xml/study_reader.cpp): a request gives them.
-        if (request->rule != SlackRule::Given)
-            throw std::invalid_argument("a tree model's study takes approaches that give their slack lengths");
-        for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = request->slack_mm.at(i);
+        // The study refuses the calibrated approach on this path (xml/study_reader.cpp).
+        if (request->rule == SlackRule::Calibrated)
+            throw std::invalid_argument("a tree model's study takes no calibrated approach");
+        if (request->rule == SlackRule::RestStrain) rest_strain = &request->rest_strain;
+        else
+            for (int i = 0; i < n_lig; ++i) model.ligaments[i].slack_value = request->slack_mm.at(i);
+    }
+    std::optional<Eigen::VectorXd> start;  // a rest-strain solve's rest
+    if (rest_strain && !rest_strain->empty()) {
+        // As on the two-body path: the slack lengths that hold the strains at the variant's
+        // own rest, solved with it; the reference's are the candidate's.
+        MultibodySystem system(model);
+        const TreeRestStrainSolution rs = solveTreeRestStrains(system, allLigaments(n_lig), *rest_strain, model.solver);
+        for (int i = 0; i < n_lig; ++i) model.ligaments[i].slack_value = rs.slack_mm[i];
+        if (!request)
+            for (int i = 0; i < n_lig; ++i)
+                rec.model.ligaments[i].slack_value = rec.reference().slack_mm[i] = rs.slack_mm[i];
+        if (!rs.solved) {
+            out.slack_mm = rs.slack_mm;
+            out.reason = restStrainFailureName(rs.failure);
+            out.detail = "rest strains: " + rs.detail;
+            return false;
+        }
+        start = rs.q;
     }
     std::vector<double> slack_mm;
     for (const Ligament& l : model.ligaments) slack_mm.push_back(l.slack_value);
-    out = solveTreeVariant(model);
+    out = solveTreeVariant(model, start);
     out.slack_mm = std::move(slack_mm);
     return true;
 }

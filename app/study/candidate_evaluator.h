@@ -67,7 +67,7 @@ private:
         const SlackRequest* request, const std::vector<std::vector<double>>& other_slack_mm, VariantOutcome& out)>;
     bool solveTwoBody(AnkleSystem& system, CandidateRecord& rec, const SlackRequest* request,
                       const std::vector<std::vector<double>>& other_slack_mm, VariantOutcome& out);
-    bool solveTree(const CandidateRecord& rec, const SlackRequest* request, VariantOutcome& out);
+    bool solveTree(CandidateRecord& rec, const SlackRequest* request, VariantOutcome& out);
     // The reference variant into rec.variants[0] and `reference`; false (with the record's
     // reject fields) if it failed.
     bool solveReference(CandidateRecord& rec, const VariantSolver& solve, VariantOutcome& reference);

@@ -74,8 +74,7 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
         return out;
     }
     // The recorded coordinates are the zone's, in its order (model/zone_coordinates.h).
-    const size_t coordinates = recordedCoordinates(model).size();
-    for (size_t k = 0; k < coordinates; ++k) out.rest.push_back(zoneCoordinate(out.rest_pose, static_cast<int>(k)));
+    out.rest = zoneCoordinates(out.rest_pose, system.forces().jointType());
     for (int i = 0; i < system.forces().ligamentCount(); ++i)
         out.rest_length_mm.push_back(system.forces().ligament(i).distance(out.rest_pose));
     if (!everyStepSolved(
@@ -98,9 +97,9 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
     return out;
 }
 
-VariantOutcome solveTreeVariant(const ModelDescription& model) {
+VariantOutcome solveTreeVariant(const ModelDescription& model, const std::optional<Eigen::VectorXd>& start) {
     const MultibodySystem system(model);
-    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
+    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver, start.value_or(system.start()));
     VariantOutcome out;
     count(out.stats, sweep.rest);
     out.stats.solves = 1;

@@ -3,6 +3,7 @@
 // model/load_sweep.h's path, every other model model/multibody_statics.h's.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,8 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
                             bool check_plausibility = false);
 
 // The same on the general path: `model`'s slack lengths, its rest from the reference
-// configuration; no neutral zone (the rest is the equilibrium Newton reaches).
-VariantOutcome solveTreeVariant(const ModelDescription& model);
+// configuration or from `start` (a rest-strain solve's rest); no neutral zone (the rest is
+// the equilibrium Newton reaches).
+VariantOutcome solveTreeVariant(const ModelDescription& model, const std::optional<Eigen::VectorXd>& start = {});
 
 }  // namespace ankle
