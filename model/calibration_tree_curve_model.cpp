@@ -133,12 +133,13 @@ bool TreeCurveModel::freeSensitivity(const Configuration& c, double sweep, Eigen
     // ∂Q/∂p: a ligament's Q is −T ∂l/∂q.
     Eigen::MatrixXd dQ = Eigen::MatrixXd::Zero(nf, np);
     const MultibodyForces& forces = system_.forces();
+    Eigen::VectorXd grad;
     for (Eigen::Index k = 0; k < np; ++k) {
         const MultibodyElement& e = forces.elements()[parameters_[k].ligament];
         const double l = forces.measure(e, c);
         const double dT = fitted_.tensionDerivative(static_cast<size_t>(k), l, e.slack_mm, e.at(l).stiffness_N_mm);
         if (dT == 0) continue;
-        const Eigen::VectorXd grad = forces.pathGradient(e, c);
+        forces.measureGradient(e, c, grad);
         for (Eigen::Index i = 0; i < nf; ++i) dQ(i, k) = -dT * grad[free[i]];
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);

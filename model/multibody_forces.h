@@ -69,12 +69,11 @@ public:
     // sweep: Q(s1) = Q(s0) + (s1 − s0)·∂Q/∂s.
     void sweepDerivative(const Configuration& c, MultibodyLoads& out) const;
 
-    // A calibration's parameters, changed in place (model/calibration_tree_curve_model.h):
-    // ligament i's slack length [mm] and law.
+    // Ligament i's slack length [mm] and law, changed in place by a calibration's parameters
+    // (model/calibration_tree_curve_model.h) and by the solves that find the slack lengths
+    // with the configuration (model/tree_rest_strain.h).
     void setSlackLength(int ligament, double slack_mm) { elements_[ligament].slack_mm = slack_mm; }
     void setLigamentLaw(int ligament, const LigamentLaw& law) { elements_[ligament].law = law; }
-    // ∂m/∂q of a ligament's path length over every coordinate at the configuration.
-    Eigen::VectorXd pathGradient(const MultibodyElement& e, const Configuration& c) const;
 
     // The element's measure at the configuration: path length, centre distance or signed distance.
     double measure(const MultibodyElement& e, const Configuration& c) const;
@@ -83,6 +82,8 @@ public:
     // the neutral zone's constraints m ≤ limit are differentiated by).
     void measureDerivatives(std::size_t i, const Configuration& c, MultibodyLoads& out) const;
     ElementReport report(const MultibodyElement& e, const Configuration& c) const;
+    // ∂m/∂q over every coordinate (resized to them) of the element's measure.
+    void measureGradient(const MultibodyElement& e, const Configuration& c, Eigen::VectorXd& grad) const;
     // A point of the model in the fixed frame.
     Eigen::Vector3d location(const BodyPoint& p, const Configuration& c) const {
         return c.bodies[p.body].toFixed(p.local_mm);

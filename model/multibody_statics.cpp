@@ -296,10 +296,16 @@ TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& 
 }
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings) {
+    return solveTreeSweep(system, load, settings, system.start());
+}
+
+TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings,
+                         const Eigen::VectorXd& start) {
     TreeSweep out;
     // The rest by the rest rule where nothing is loaded, else the unique equilibrium
-    // (model/tree_rest.h): defined by the model and its reference, not by a solver's path.
-    TreeRest rest = solveTreeRest(system, settings, system.start(), system.start());
+    // (model/tree_rest.h): defined by the model and its reference, not by a solver's path;
+    // Newton starts from `start` (a rest-strain solve's rest, where there is one).
+    TreeRest rest = solveTreeRest(system, settings, system.start(), start);
     out.rest = std::move(rest.equilibrium);
     out.zone = std::move(rest.zone);
     out.points.resize(load.steps);

@@ -29,7 +29,8 @@ public:
     const ModelDescription& description() const { return model_; }
     const TreeKinematics& kinematics() const { return kinematics_; }
     const MultibodyForces& forces() const { return forces_; }
-    // For a calibration's parameters, changed in place (the Simbody side reads them too).
+    // The forces' parameters, changed in place by a calibration and by the rest-strain solve
+    // (the Simbody force element reads the same forces).
     MultibodyForces& updForces() { return forces_; }
 
     // The coordinates the statics solve for: all but the held ones.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "app/study/base_response.h"
@@ -13,6 +14,7 @@
 #include "model/neutral_zone.h"
 #include "model/pose_angles.h"
 #include "model/rest_strain.h"
+#include "model/tree_rest_strain.h"
 
 namespace ankle {
 namespace {
@@ -224,37 +226,61 @@ bool CandidateEvaluator::solveTwoBody(AnkleSystem& system, CandidateRecord& rec,
     return true;
 }
 
-bool CandidateEvaluator::solveTree(const CandidateRecord& rec, const SlackRequest* request,
-                                   const std::vector<std::vector<double>>& other_slack_mm, VariantOutcome& out) {
+// Fitted to the candidate's own response curve, as on the two-body path.
+bool CandidateEvaluator::solveTreeCalibrated(const CandidateRecord& rec,
+                                             const std::vector<std::vector<double>>& other_slack_mm,
+                                             VariantOutcome& out) {
+    if (base_slack_mm_.empty()) base_slack_mm_ = baseSlackLengths_mm(study_);
+    const CalibratedSlack fit =
+        fitCalibratedSlack(rec, base_slack_mm_, other_slack_mm, study_.runs.at(rec.run).seed, rec.run, rec.index);
+    if (!fit.solved) {
+        out.slack_mm = base_slack_mm_;  // where the fit started: the record has a slack per ligament
+        out.fit = fit.outcome;
+        out.reason = "no_convergence";
+        out.detail = fit.detail;
+        return false;
+    }
     ModelDescription model = rec.model;
-    if (request && request->rule == SlackRule::Calibrated) {
-        // Fitted to the candidate's own response curve, as on the two-body path.
-        if (base_slack_mm_.empty()) base_slack_mm_ = baseSlackLengths_mm(study_);
-        const CalibratedSlack fit =
-            fitCalibratedSlack(rec, base_slack_mm_, other_slack_mm, study_.runs.at(rec.run).seed, rec.run, rec.index);
-        if (!fit.solved) {
-            out.slack_mm = base_slack_mm_;  // where the fit started: the record has a slack per ligament
-            out.fit = fit.outcome;
-            out.reason = "no_convergence";
-            out.detail = fit.detail;
+    for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = fit.slack_mm.at(i);
+    out = solveTreeVariant(model);
+    out.slack_mm = fit.slack_mm;
+    out.fit = fit.outcome;
+    return true;
+}
+
+bool CandidateEvaluator::solveTree(CandidateRecord& rec, const SlackRequest* request,
+                                   const std::vector<std::vector<double>>& other_slack_mm, VariantOutcome& out) {
+    if (request && request->rule == SlackRule::Calibrated) return solveTreeCalibrated(rec, other_slack_mm, out);
+    ModelDescription model = rec.model;
+    const int n_lig = static_cast<int>(model.ligaments.size());
+    // The targets of a rest-strain solve: an approach's, or the reference's drawn ones.
+    const std::vector<double>* rest_strain = request ? nullptr : &rec.rest_strain_target;
+    if (request) {
+        if (request->rule == SlackRule::RestStrain) rest_strain = &request->rest_strain;
+        else
+            for (int i = 0; i < n_lig; ++i) model.ligaments[i].slack_value = request->slack_mm.at(i);
+    }
+    std::optional<Eigen::VectorXd> start;  // a rest-strain solve's rest
+    if (rest_strain && !rest_strain->empty()) {
+        // As on the two-body path: the slack lengths that hold the strains at the variant's
+        // own rest, solved with it; the reference's are the candidate's.
+        MultibodySystem system(model);
+        const TreeRestStrainSolution rs = solveTreeRestStrains(system, allLigaments(n_lig), *rest_strain, model.solver);
+        for (int i = 0; i < n_lig; ++i) model.ligaments[i].slack_value = rs.slack_mm[i];
+        if (!request)
+            for (int i = 0; i < n_lig; ++i)
+                rec.model.ligaments[i].slack_value = rec.reference().slack_mm[i] = rs.slack_mm[i];
+        if (!rs.solved) {
+            out.slack_mm = rs.slack_mm;
+            out.reason = restStrainFailureName(rs.failure);
+            out.detail = "rest strains: " + rs.detail;
             return false;
         }
-        for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = fit.slack_mm.at(i);
-        out = solveTreeVariant(model);
-        out.slack_mm = fit.slack_mm;
-        out.fit = fit.outcome;
-        return true;
-    }
-    if (request) {
-        // The study refuses the other approaches that solve for their slack lengths on this
-        // path (xml/study_reader.cpp): a request gives them.
-        if (request->rule != SlackRule::Given)
-            throw std::invalid_argument("a tree model's study takes approaches that give their slack lengths");
-        for (size_t i = 0; i < model.ligaments.size(); ++i) model.ligaments[i].slack_value = request->slack_mm.at(i);
+        start = rs.q;
     }
     std::vector<double> slack_mm;
     for (const Ligament& l : model.ligaments) slack_mm.push_back(l.slack_value);
-    out = solveTreeVariant(model);
+    out = solveTreeVariant(model, start);
     out.slack_mm = std::move(slack_mm);
     return true;
 }

@@ -3,6 +3,7 @@
 // model/load_sweep.h's path, every other model model/multibody_statics.h's.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,9 @@ struct VariantOutcome {
 VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, const Pose& start = Pose{},
                             bool check_plausibility = false);
 
-// The same on the general path: `model`'s slack lengths, its rest by the rest rule
-// nearest the reference configuration (model/tree_rest.h), and its neutral zone.
-VariantOutcome solveTreeVariant(const ModelDescription& model);
+// The same on the general path: `model`'s slack lengths, its rest by the rest rule nearest
+// the reference configuration (model/tree_rest.h), Newton starting from `start` where given
+// (a rest-strain solve's rest), and its neutral zone.
+VariantOutcome solveTreeVariant(const ModelDescription& model, const std::optional<Eigen::VectorXd>& start = {});
 
 }  // namespace ankle
