@@ -10,6 +10,16 @@ ResponseQuantity sweepResponse(const ModelDescription& model) {
     return generalResponse(model.load);
 }
 
+bool ResponseQuantity::risesWithLoad(const Load& load) const {
+    switch (motion) {
+        case Motion::Displacement: return true;
+        case Motion::Inversion: return load.sweep_axis.x() >= 0;
+        case Motion::InternalRotation: return load.sweep_axis.y() >= 0;
+        case Motion::Flexion: break;
+    }
+    return load.sweep_axis.z() >= 0;
+}
+
 ResponseQuantity generalResponse(const Load& load) {
     using Motion = ResponseQuantity::Motion;
     if (load.force_sweep) return {"displacement", "mm", Motion::Displacement};

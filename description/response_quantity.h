@@ -19,6 +19,10 @@ struct ResponseQuantity {
     std::string unit;  // "deg" for a rotation, "mm" for a displacement
     Motion motion = Motion::Flexion;
     std::string column() const { return name + "_" + unit; }  // "dtheta_deg"
+    // Whether a positive sweep value moves the response up: a force's always (the response is
+    // the displacement along it); a moment's where its axis points along the rotation's own
+    // (z, x or y: the angle grows with a rotation about that axis).
+    bool risesWithLoad(const Load& load) const;
 };
 
 // The two-body path's response is the flexion's change (`dtheta_deg`) whatever the axis;

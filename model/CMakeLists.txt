@@ -9,6 +9,7 @@ add_library(ankle_model
   multibody_forces.cpp
   multibody_system.cpp
   multibody_statics.cpp
+  response_derivatives.cpp
   tree_zone.cpp
   tree_rest.cpp
   energy_goal.cpp

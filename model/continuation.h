@@ -27,6 +27,17 @@ void failForTheRest(Points& points) {
     }
 }
 
+// Where the zone is unbounded nothing resists a load: zero stiffness, not a solver failure.
+template <class Points>
+void neutralWhereUnbounded(Points& points, bool bounded) {
+    if (bounded) return;
+    for (auto& p : points)
+        if (!p.equilibrium.solved && p.equilibrium.reason == FailureReason::NoConvergence) {
+            p.equilibrium.reason = FailureReason::Neutral;
+            p.equilibrium.detail = "nothing resists the load: the no-load equilibria form an unbounded set";
+        }
+}
+
 // From a solved point `from` at load s0 to s1: solve(from, s0, s1); where that fails, two
 // half steps, each halved again where it fails, to max_depth halvings in all. subdivisions
 // is raised to the halvings taken. The last half step's solution, or the failed full step's.

@@ -88,13 +88,7 @@ SweepResult solveSweep(AnkleSystem& system, const Load& load, const SolverSettin
             return c.step(from, M0, M1, subdivisions, out.solves_);
         },
         [](const Equilibrium& e) { return e.pose; });
-    // Where the zone is unbounded nothing resists a load: zero stiffness, not a solver failure.
-    if (!out.zone.bounded)
-        for (SweepPoint& p : out.points)
-            if (!p.equilibrium.solved && p.equilibrium.reason == FailureReason::NoConvergence) {
-                p.equilibrium.reason = FailureReason::Neutral;
-                p.equilibrium.detail = "nothing resists the load: the no-load equilibria form an unbounded set";
-            }
+    neutralWhereUnbounded(out.points, out.zone.bounded);
     return out;
 }
 

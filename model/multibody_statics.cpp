@@ -8,6 +8,7 @@
 #include <cstring>
 #include <utility>
 
+#include "description/response_quantity.h"
 #include "model/continuation.h"
 #include "model/newton_control.h"
 #include "model/tree_rest.h"
@@ -315,13 +316,19 @@ TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const 
         for (TreeSweepPoint& p : out.points) p.equilibrium.q = out.rest.q;
         return out;
     }
+    // A load of either sign, however small, carries the loaded body to the end of the
+    // neutral zone in its direction (the rest where there is none): each chain starts there.
+    const TreeResponseRange& ends = out.zone.response;
+    const bool up_is_hi = generalResponse(load).risesWithLoad(load);
     TreeContinuation continuation(system, settings);
     continueFromRest(
-        out.points, out.rest, [](const TreeSweepPoint& p) { return p.sweep; }, [&](int) { return out.rest.q; },
+        out.points, out.rest, [](const TreeSweepPoint& p) { return p.sweep; },
+        [&](int dir) { return (dir > 0) == up_is_hi ? ends.hi_q : ends.lo_q; },
         [&](const Eigen::VectorXd& from, double s0, double s1, int& subdivisions) {
             return continuation.step(from, s0, s1, subdivisions);
         },
         [](const TreeEquilibrium& e) { return e.q; });
+    neutralWhereUnbounded(out.points, out.zone.bounded);
     return out;
 }
 

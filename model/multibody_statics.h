@@ -1,6 +1,8 @@
 // Statics of any tree of bodies (model/multibody_system.h): the rest at no sweep load
-// (model/tree_rest.h), and the sweep by continuation from it, up through the
-// load steps ≥ 0 and down through those < 0, each step from the last solution, halved on
+// (model/tree_rest.h), and the sweep by continuation, up through the load steps ≥ 0 and
+// down through those < 0, each chain from the end of the neutral zone in its load's
+// direction (the response's end, model/tree_zone.h's TreeResponseRange; the rest where
+// there is no zone), each step from the last solution, halved on
 // failure up to the settings' subdivisions. Each point is Newton's method on the free
 // coordinates' residual with the exact stiffness, damped (Levenberg–Marquardt) where a
 // full step does not lower it, and a compliance step along the load where the stiffness

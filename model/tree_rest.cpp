@@ -174,6 +174,7 @@ TreeRest solveTreeRest(const MultibodySystem& system, const SolverSettings& sett
     const TreeZone zone = treePointZone(system, out.equilibrium.q);
     out.zone.ranges = zone.ranges;
     out.zone.rest = zone.rest;
+    out.zone.response = zone.response;
     out.zone.exists = false;
     return out;
 }

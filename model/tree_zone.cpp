@@ -1,10 +1,12 @@
 #include "model/tree_zone.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "model/response_derivatives.h"
 #include "model/zone_barrier.h"
 
 namespace ankle {
@@ -15,7 +17,7 @@ namespace {
 // h_i = sign_i·(m_i − limit_i) ≤ 0 in Z.
 class TreeZoneBarrier {
 public:
-    enum class Goal { PhaseOne, Coordinate, Distance };
+    enum class Goal { PhaseOne, Coordinate, Distance, Response };
 
     TreeZoneBarrier(const MultibodySystem& system, const Eigen::VectorXd& reference)
         : system_(system), forces_(system.forces()), free_(system.freeCoordinates()) {
@@ -130,6 +132,7 @@ private:
                     sum += (forces_.location(p.point, c) - p.reference_mm).squaredNorm();
                 return sum;
             }
+            case Goal::Response: return sign_ * system_.response(c);
         }
         return 0;
     }
@@ -164,6 +167,15 @@ private:
             system_.kinematics().addCurvature(c, p.point.body, J, 2 * d, path, H_all);
         }
         addFree(g_all, H_all, t, g, H);
+    }
+
+    // The response's gradient and Hessian, weighted.
+    void addResponse(const Configuration& c, double weight, Eigen::VectorXd& g, Eigen::MatrixXd& H) const {
+        const int n = system_.kinematics().coordinateCount();
+        Eigen::VectorXd g_all = Eigen::VectorXd::Zero(n);
+        Eigen::MatrixXd H_all = Eigen::MatrixXd::Zero(n, n);
+        addResponseDerivatives(system_, c, weight, g_all, H_all);
+        addFree(g_all, H_all, 1, g, H);
     }
 
     bool evaluate(const Eigen::VectorXd& q, double s, double t, double& f, Eigen::VectorXd* g,
@@ -209,6 +221,7 @@ private:
                 break;
             case Goal::Coordinate: (*g)[coordinate_] += t * sign_; break;
             case Goal::Distance: addDistance(c, t, *g, *H); break;
+            case Goal::Response: addResponse(c, t * sign_, *g, *H); break;
         }
         return g->allFinite() && H->allFinite();
     }
@@ -223,6 +236,32 @@ private:
     double sign_ = 1;
     mutable MultibodyLoads unit_;
 };
+
+double responseAt(const MultibodySystem& system, const Eigen::VectorXd& q) {
+    Configuration c;
+    system.configure(q, c);
+    return system.response(c);
+}
+
+// The response's range over Z from an interior point; a point at the rest where a path fails.
+TreeResponseRange responseRange(const MultibodySystem& system, TreeZoneBarrier& barrier,
+                                const Eigen::VectorXd& interior, const Eigen::VectorXd& rest, int& steps) {
+    TreeResponseRange r;
+    r.rest = r.lo = r.hi = responseAt(system, rest);
+    r.lo_q = r.hi_q = rest;
+    Eigen::VectorXd ends[2] = {interior, interior};
+    for (int k = 0; k < 2; ++k) {
+        barrier.setGoal(TreeZoneBarrier::Goal::Response, 0, k == 0 ? 1.0 : -1.0);
+        if (!followPath(barrier, ends[k], barrier.constraints() / 1.0, 1e-8, steps)) return r;
+    }
+    r.found = true;
+    r.lo_q = ends[0];
+    r.hi_q = ends[1];
+    // Each end is within the gap of its optimum: the rest's value, itself in Z, bounds it.
+    r.lo = std::min(responseAt(system, r.lo_q), r.rest);
+    r.hi = std::max(responseAt(system, r.hi_q), r.rest);
+    return r;
+}
 
 TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
     TreeZone zone = treePointZone(system, from);
@@ -254,6 +293,7 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
         if (followPath(barrier, q, m / 1.0, 1e-11, zone.newton_steps)) zone.rest = q;
         else zone.bounded = false;
     }
+    zone.response = responseRange(system, barrier, interior, zone.rest, zone.newton_steps);
     // The held coordinates' ranges are their values.
     for (int i = 0; i < system.kinematics().coordinateCount(); ++i)
         if (std::find(free.begin(), free.end(), i) == free.end())
@@ -266,6 +306,8 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
 TreeZone treePointZone(const MultibodySystem& system, const Eigen::VectorXd& q) {
     TreeZone z;
     z.rest = q;
+    z.response.rest = z.response.lo = z.response.hi = responseAt(system, q);
+    z.response.lo_q = z.response.hi_q = q;
     const std::vector<std::string> names = system.coordinateColumns();
     for (std::size_t i = 0; i < names.size(); ++i) {
         const double v = system.coordinateValue(q, static_cast<int>(i));

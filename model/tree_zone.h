@@ -10,9 +10,10 @@
 // displacements of the elements' points on the moving bodies [mm²], the two-body path's
 // rule and metric (model/neutral_zone.h says why this rule). Each bound is a log-barrier
 // Newton path on Z's smooth constraints (phase I for an interior point, one path per
-// coordinate's end, one for the rest), with the exact derivatives of the elements'
-// measures (MultibodyForces::measureDerivatives) and of the points' positions
-// (model/tree_kinematics.h): each answer is the optimum of a problem the model and the
+// coordinate's end, one per end of the sweep's response, one for the rest), with the exact
+// derivatives of the elements' measures (MultibodyForces::measureDerivatives), of the
+// points' positions (model/tree_kinematics.h) and of the response
+// (model/response_derivatives.h): each answer is the optimum of a problem the model and the
 // reference define, converged to a duality gap of 1e-8 (ranges) or 1e-11 mm² (the rest),
 // not the end of a solver's path.
 #pragma once
@@ -25,6 +26,18 @@
 
 namespace ankle {
 
+// The sweep's response (MultibodySystem::response, in its unit) over Z: at the rest, and
+// its smallest and largest values with the configurations where they are (every
+// coordinate), each the optimum of the barrier path on the response, to a duality gap of
+// 1e-8. A load of either sign, however small, carries the loaded body to the end of Z in
+// its direction: the sweep's chains start there (model/multibody_statics.h). Where there is
+// no zone, or a path failed (`found` false), lo == hi == rest, at the rest.
+struct TreeResponseRange {
+    bool found = false;
+    double rest = 0, lo = 0, hi = 0;
+    Eigen::VectorXd lo_q, hi_q;
+};
+
 struct TreeZone {
     bool exists = false;  // the no-load equilibria form a set with an interior
     bool bounded = true;  // false where a bound's barrier path failed (an unbounded set)
@@ -33,6 +46,7 @@ struct TreeZone {
     // ranges' poses are the two-body path's and stay unset.
     std::vector<ZoneRange> ranges;
     Eigen::VectorXd rest;  // every coordinate: the rest rule's configuration when `exists`
+    TreeResponseRange response;
     int newton_steps = 0;  // barrier Newton steps spent
     double seconds = 0;    // time spent bounding it
 };

@@ -37,18 +37,18 @@ TEST(ErrorMetric, RangeOverTheZonesIsTheExtremesOfEveryRestChoice) {
     const std::vector<double> moments{-2, -1, 0, 1, 2};
     const Curve reference{{-10, -5, 0, 5, 10}};
     const Curve approach{{-12, -4, 0, 8, 6}};
-    const RestFlexion a{0.5, -1.5, 2.0}, r{0.2, -0.3, 0.6};
+    const RestResponse a{0.5, -1.5, 2.0}, r{0.2, -0.3, 0.6};
     const std::vector<double> range = errorRangeOverZones(approach, a, reference, r, moments);
     double lo = INFINITY, hi = -INFINITY;
     for (int i = 0; i <= 400; ++i) {
         for (int j = 0; j <= 400; ++j) {
-            const double a_rest = a.lo_deg + (a.hi_deg - a.lo_deg) * i / 400;
-            const double r_rest = r.lo_deg + (r.hi_deg - r.lo_deg) * j / 400;
+            const double a_rest = a.lo + (a.hi - a.lo) * i / 400;
+            const double r_rest = r.lo + (r.hi - r.lo) * j / 400;
             Curve ap = approach, re = reference;
             for (size_t k = 0; k < moments.size(); ++k) {
                 if (moments[k] == 0) continue;  // the step at zero load is the rest: Δθ = 0
-                ap.dtheta_deg[k] += a.rest_deg - a_rest;
-                re.dtheta_deg[k] += r.rest_deg - r_rest;
+                ap.dtheta_deg[k] += a.rest - a_rest;
+                re.dtheta_deg[k] += r.rest - r_rest;
             }
             const double e = meanAbsoluteDifference(ap, re);
             lo = std::min(lo, e);

@@ -1,5 +1,7 @@
 // The rest of a tree of bodies (model/tree_rest.h, model/tree_zone.h): a neutral zone
-// that is a known box gives its ranges and the rest rule's pose in closed form, an
+// that is a known box gives its ranges, the response's range and the rest rule's pose in
+// closed form, the sweep starts each chain from the zone's end in its load's direction
+// (the closed-form contact there), a rotation's zone gives its angle's range, an
 // unloaded reference is certified where it is, the strain-free knee solves at every load
 // step, and the rest does not depend on where its solvers start.
 #include <gtest/gtest.h>
@@ -8,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "model/force_laws.h"
 #include "model/multibody_statics.h"
 #include "model/tree_rest.h"
 #include "xml/model_reader.h"
@@ -58,6 +61,31 @@ const char* const kBoxModel = R"(<?xml version="1.0"?>
 </ankle_model>
 )";
 
+// A wheel on a planar joint, its translations held, with a ligament of slack length 92 mm
+// from the fixed point (100, 0) to the wheel's point (10, 0). Its length is
+// √(100² + 10² − 2·100·10 cos θ): the neutral zone is |θ| ≤ acos((100² + 10² − 92²)/2000),
+// and the reference (θ = 0) is in it.
+const char* const kWheelModel = R"(<?xml version="1.0"?>
+<ankle_model name="wheel" version="1">
+  <units length="mm" force="N" moment="N*m" modulus="MPa"/>
+  <bodies>
+    <body name="ground" fixed="true"/>
+    <body name="wheel"/>
+  </bodies>
+  <joint name="turn" type="planar" parent="ground" child="wheel"/>
+  <ligaments>
+    <ligament name="spoke" A="10" B="40" slack_length="92">
+      <origin body="ground" x="100" y="0" z="0"/>
+      <insertion body="wheel" x="10" y="0" z="0"/>
+    </ligament>
+  </ligaments>
+  <load body="wheel" moment_min="-1" moment_max="1" steps="5">
+    <hold coordinate="x" value="0"/>
+    <hold coordinate="y" value="0"/>
+  </load>
+</ankle_model>
+)";
+
 std::string fileText(const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;
@@ -101,6 +129,62 @@ TEST(TreeRest, BoxZoneRangesAndTheRestRuleAreTheClosedForm) {
     EXPECT_NEAR(system.coordinateValue(q, 2), 0, 1e-6);
     EXPECT_EQ(system.coordinateValue(q, 0), 0);
     EXPECT_LT(rest.equilibrium.residual, 1e-8);
+}
+
+TEST(TreeRest, TheBoxResponseRangeIsItsYRange) {
+    // The response is the slider's displacement along the force, y: over the box, [-2, 2],
+    // and 0 at the rest (5, 0).
+    const ModelDescription model = readModelString(kBoxModel, "box");
+    const MultibodySystem system(model);
+    const TreeRest rest = solveTreeRest(system, model.solver, system.start(), system.start());
+    ASSERT_TRUE(rest.zone.exists);
+    const TreeResponseRange& r = rest.zone.response;
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.rest, 0, 1e-6);
+    EXPECT_NEAR(r.lo, -2, 1e-6);
+    EXPECT_NEAR(r.hi, 2, 1e-6);
+    // Its ends are in the zone, at those y.
+    EXPECT_NEAR(system.coordinateValue(r.lo_q, 2), -2, 1e-6);
+    EXPECT_NEAR(system.coordinateValue(r.hi_q, 2), 2, 1e-6);
+    EXPECT_LE(treeZoneMaxLimit(system, r.lo_q), 0);
+    EXPECT_LE(treeZoneMaxLimit(system, r.hi_q), 0);
+}
+
+TEST(TreeRest, TheBoxSweepStartsEachChainFromTheZoneEndInItsDirection) {
+    // Any force along ±y carries the slider to the box's side y = ±2, where the sphere
+    // presses into the plane y = ±3 by Hertz's δ = (F/k)^{2/3}: the response from the
+    // rest (y = 0) is ±(2 + δ). From the rest itself, Newton meets no stiffness before the
+    // contact and its steps overshoot it.
+    const ModelDescription model = readModelString(kBoxModel, "box");
+    const MultibodySystem system(model);
+    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver);
+    ASSERT_TRUE(sweep.rest.solved);
+    const double k = HertzLaw::spherePlane(1, 30, 0.4, 30, 0.4).modulus_N_sqrtmm;
+    Configuration rest, at;
+    system.configure(sweep.rest.q, rest);
+    ASSERT_EQ(sweep.points.size(), 5u);
+    for (const TreeSweepPoint& p : sweep.points) {
+        ASSERT_TRUE(p.equilibrium.solved) << "F = " << p.sweep << " N: " << reasonName(p.equilibrium.reason);
+        system.configure(p.equilibrium.q, at);
+        const double F = std::abs(p.sweep);
+        const double expected = p.sweep == 0 ? 0 : std::copysign(2 + std::pow(F / k, 2.0 / 3.0), p.sweep);
+        EXPECT_NEAR(system.response(at) - system.response(rest), expected, 1e-6) << "F = " << p.sweep << " N";
+    }
+}
+
+TEST(TreeRest, TheWheelResponseRangeIsItsAngleRange) {
+    const ModelDescription model = readModelString(kWheelModel, "wheel");
+    const MultibodySystem system(model);
+    const TreeRest rest = solveTreeRest(system, model.solver, system.start(), system.start());
+    ASSERT_TRUE(rest.zone.exists);
+    const TreeResponseRange& r = rest.zone.response;
+    ASSERT_TRUE(r.found);
+    const double end_deg = 180 / M_PI * std::acos((100.0 * 100 + 10 * 10 - 92 * 92) / 2000);
+    EXPECT_EQ(r.rest, 0);  // the reference is in the zone: it is the rest
+    EXPECT_NEAR(r.lo, -end_deg, 1e-5);
+    EXPECT_NEAR(r.hi, end_deg, 1e-5);
+    EXPECT_NEAR(rangeOf(rest.zone, "theta_deg").lo, -end_deg, 1e-5);
+    EXPECT_NEAR(rangeOf(rest.zone, "theta_deg").hi, end_deg, 1e-5);
 }
 
 TEST(TreeRest, AnUnloadedReferenceIsCertifiedWhereItIs) {

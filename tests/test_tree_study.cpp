@@ -2,7 +2,8 @@
 // (a force sweep) and of the subtalar ankle (a moment sweep) end to end, their error named
 // in the response's unit in the records and the summary; and the planar ankle with a third
 // body welded to the talus, which the general statics solve, giving the two-body study's
-// errors candidate by candidate.
+// errors candidate by candidate; and on a tree whose variants' rests lie in neutral zones,
+// the error's range over them is an interval holding the error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,6 +99,33 @@ TEST(TreeStudy, AMomentSweepsErrorIsInDegreesAndItsRestInEveryJointsCoordinates)
     const StudyFiles out = checkedTreeStudy("ankle_subtalar.xml", 4, "deg", "mm");
     EXPECT_NE(out.records.find("\"talocrural.theta_deg\":"), std::string::npos);
     EXPECT_NE(out.records.find("\"subtalar.theta_deg\":"), std::string::npos);
+}
+
+TEST(TreeStudy, TheErrorRangeIsTheErrorsRangeOverTheZones) {
+    const StudyDescription study =
+        readStudyFile(std::string(ANKLE_SOURCE_DIR) + "/tests/data/study_subtalar_zones.xml");
+    ASSERT_FALSE(fitsTwoBodyPath(study.base));
+    CandidateEvaluator evaluator(study);
+    int accepted = 0, wide = 0;
+    for (int run = 0; run < 2; ++run)
+        for (int j = 0; j < 4; ++j) {
+            const CandidateRecord r = evaluator.evaluate(run, j);
+            if (!r.accepted) continue;
+            ++accepted;
+            const VariantResult& a = r.approach(0);
+            ASSERT_EQ(a.error_range.size(), 2u);
+            EXPECT_LE(a.error_range[0], a.error) << run << ", " << j;
+            EXPECT_GE(a.error_range[1], a.error) << run << ", " << j;
+            // A rest that may lie anywhere in a zone moves the error: the range has width.
+            if (a.zone.wide() || r.reference().zone.wide()) {
+                EXPECT_GT(a.error_range[1] - a.error_range[0], 1e-3) << run << ", " << j;
+                ++wide;
+            } else {
+                EXPECT_NEAR(a.error_range[0], a.error_range[1], 1e-12);
+            }
+        }
+    EXPECT_GT(accepted, 0);
+    EXPECT_GT(wide, 0) << "no variant with a zone: the test would check nothing";
 }
 
 // planar_ankle.xml with a third body welded to the talus: the general statics' model.

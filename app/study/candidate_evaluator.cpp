@@ -23,10 +23,10 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-RestFlexion restFlexion(const VariantOutcome& v) {
+RestResponse restResponse(const VariantOutcome& v) {
+    if (v.tree) return {v.rest_response, v.response_lo, v.response_hi};
     const double rest = jointAngles(v.rest_pose).flexion_deg;
-    // A tree's response is not a coordinate of its zone: its range there is not bounded.
-    if (v.zone.lo.empty() || v.tree) return {rest, rest, rest};
+    if (v.zone.lo.empty()) return {rest, rest, rest};
     return {rest, v.zone.lo[0], v.zone.hi[0]};  // theta_deg comes first
 }
 
@@ -317,7 +317,7 @@ void CandidateEvaluator::solveApproaches(CandidateRecord& rec, const std::vector
     // Each from the lengths at the reference rest, in order; the first failure rejects the
     // candidate and the rest are not solved.
     const std::vector<std::string> names = approachNames(study_);
-    const RestFlexion reference_rest = restFlexion(reference);
+    const RestResponse reference_rest = restResponse(reference);
     const std::vector<double> steps = loadSteps(rec.model.load);
     const auto t0 = Clock::now();
     for (size_t k = 0; k < names.size(); ++k) {
@@ -343,7 +343,7 @@ void CandidateEvaluator::solveApproaches(CandidateRecord& rec, const std::vector
         result.solved = true;
         result.error = meanAbsoluteDifference(approach.curve, rec.reference().curve);
         result.error_range =
-            errorRangeOverZones(approach.curve, restFlexion(approach), rec.reference().curve, reference_rest, steps);
+            errorRangeOverZones(approach.curve, restResponse(approach), rec.reference().curve, reference_rest, steps);
         // The two sums differ in their last bits: the range holds the error by construction.
         result.error_range[0] = std::min(result.error_range[0], result.error);
         result.error_range[1] = std::max(result.error_range[1], result.error);

@@ -12,16 +12,20 @@ namespace ankle {
 // point"). NaN if the curves are empty or of different lengths.
 double meanAbsoluteDifference(const Curve& approach, const Curve& reference);
 
-// A variant's rest flexion [deg] by the rest rule, and its neutral zone's flexion range.
-struct RestFlexion {
-    double rest_deg = 0, lo_deg = 0, hi_deg = 0;
+// A variant's response at its rest by the rest rule, and the response's range over its
+// neutral zone, in the response's unit: the flexion [deg] on the two-body path, the tree
+// path's response (model/tree_zone.h's TreeResponseRange).
+struct RestResponse {
+    double rest = 0, lo = 0, hi = 0;
 };
 
 // The metric's smallest and largest value as each variant's rest slides across its zone
-// (the curves' points at non-zero load do not move; their Δθ shift by the rest's
-// change, and the step at M = 0 stays 0). `moments_Nm` are the load steps. The error at
-// the rules' rests lies between the two. {NaN, NaN} as meanAbsoluteDifference.
-std::vector<double> errorRangeOverZones(const Curve& approach, const RestFlexion& approach_rest, const Curve& reference,
-                                        const RestFlexion& reference_rest, const std::vector<double>& moments_Nm);
+// (the curves' points at non-zero load do not move, since each chain starts from the
+// zone's end in its load's direction; their Δ shift by the rest's change, and the step at
+// no load stays 0). `steps` are the load steps. The error at the rules' rests lies
+// between the two. {NaN, NaN} as meanAbsoluteDifference.
+std::vector<double> errorRangeOverZones(const Curve& approach, const RestResponse& approach_rest,
+                                        const Curve& reference, const RestResponse& reference_rest,
+                                        const std::vector<double>& steps);
 
 }  // namespace ankle

@@ -109,6 +109,9 @@ VariantOutcome solveTreeVariant(const ModelDescription& model, const std::option
     VariantOutcome out;
     out.tree = true;
     keepZone(sweep.zone, out);
+    out.rest_response = sweep.zone.response.rest;
+    out.response_lo = sweep.zone.response.lo;
+    out.response_hi = sweep.zone.response.hi;
     count(out.stats, sweep.rest);
     out.stats.solves = 1;
     for (const TreeSweepPoint& p : sweep.points) {

@@ -24,6 +24,10 @@ struct VariantOutcome {
     // Solved on the general path: rest_pose is unset, and the zone's first range is its
     // first coordinate's, not the response's.
     bool tree = false;
+    // The tree path's response (MultibodySystem::response, the curve's unit) at the rest and
+    // its range over the neutral zone (model/tree_zone.h); all three the rest's where there
+    // is no zone.
+    double rest_response = 0, response_lo = 0, response_hi = 0;
     std::vector<double> slack_mm;  // the variant's slack lengths (the evaluator's to fill)
     ZoneBounds zone;               // the neutral zone about the rest, if the rest solved
     double zone_s = 0;             // time spent bounding it
