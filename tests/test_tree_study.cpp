@@ -2,8 +2,9 @@
 // (a force sweep) and of the subtalar ankle (a moment sweep) end to end, their error named
 // in the response's unit in the records and the summary; and the planar ankle with a third
 // body welded to the talus, which the general statics solve, giving the two-body study's
-// errors candidate by candidate; and on a tree whose variants' rests lie in neutral zones,
-// the error's range over them is an interval holding the error.
+// errors and their ranges over the neutral zones candidate by candidate; and on a tree whose
+// variants' rests lie in neutral zones, the error's range over them is an interval holding
+// the error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -166,6 +167,31 @@ TEST(TreeStudy, AWeldedThirdBodyGivesTheTwoBodyStudysErrors) {
             EXPECT_NEAR(a.rest_length_mm[i], b.rest_length_mm[i], 1e-9) << j;
     }
     EXPECT_GE(compared, 6);
+}
+
+TEST(TreeStudy, AWeldedThirdBodyGivesTheTwoBodyStudysErrorRanges) {
+    // The tree's response range over each zone is the two-body path's flexion range, so the
+    // error's range over the zones is the same, where a variant's rest lies in a zone.
+    const std::string xml = oneRunStudy("planar_ankle.xml", 60);
+    const StudyDescription two = test::readStudyAsShipped(xml, "weld_two");
+    const std::string path = std::string(ANKLE_SOURCE_DIR) + "/xml/weld_three.xml";
+    const StudyDescription three = readStudyString(xml, path, [](const std::string& resolved) {
+        return ModelText{weldedAnkle(test::readFile(resolved)), resolved};
+    });
+    CandidateEvaluator on_two(two), on_three(three);
+    int wide = 0;
+    for (int j = 0; j < 60 && wide < 2; ++j) {
+        const CandidateRecord a = on_two.evaluate(0, j), b = on_three.evaluate(0, j);
+        if (!a.accepted || !b.accepted) continue;
+        for (size_t k = 0; k < a.errors().size(); ++k) {
+            const std::vector<double>& ra = a.approach(k).error_range;
+            const std::vector<double>& rb = b.approach(k).error_range;
+            EXPECT_NEAR(ra.at(0), rb.at(0), 1e-6) << j << ", " << k;
+            EXPECT_NEAR(ra.at(1), rb.at(1), 1e-6) << j << ", " << k;
+            wide += ra[1] - ra[0] > 1e-3;
+        }
+    }
+    EXPECT_GT(wide, 0) << "no rest in a zone: the test would check nothing";
 }
 
 }  // namespace
