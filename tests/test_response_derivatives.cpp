@@ -2,7 +2,8 @@
 // MultibodySystem::response's, and its gradient and Hessian are central differences of
 // the value and of the gradient, for every kind of response (a force's displacement and
 // each angle of the z–x–y sequence) on a body behind two free joints, turned well away
-// from their reference.
+// from their reference; and a positive load moves each response the way
+// ResponseQuantity::risesWithLoad says, for either sign of its axis.
 #include <gtest/gtest.h>
 
 #include "description/response_quantity.h"
@@ -98,6 +99,35 @@ TEST(ResponseDerivatives, DisplacementMatchesDifferences) {
     m.load.point_mm = Eigen::Vector3d(3, -20, 4);
     ASSERT_EQ(generalResponse(m.load).motion, ResponseQuantity::Motion::Displacement);
     expectDerivativesAreDifferences(m);
+}
+
+TEST(ResponseDerivatives, APositiveLoadMovesTheResponseAsRisesWithLoadSays) {
+    // A load's generalized force ∂Q/∂s is where it pushes the coordinates (the power of a
+    // unit load along a motion δq is ∂Q/∂s · δq): a positive load drives the response up
+    // where ∇r · ∂Q/∂s > 0.
+    for (const bool force : {false, true})
+        for (int axis = 0; axis < 3; ++axis)
+            for (const double sign : {1.0, -1.0}) {
+                ModelDescription m = twoFreeJoints();
+                m.load.force_sweep = force;
+                m.load.force_min_N = -10;
+                m.load.force_max_N = 10;
+                m.load.sweep_axis = sign * Eigen::Vector3d::Unit(axis);
+                const MultibodySystem system(m);
+                Configuration c;
+                system.configure(system.start(), c);
+                const int n = system.kinematics().coordinateCount();
+                Eigen::VectorXd g = Eigen::VectorXd::Zero(n), dQ;
+                Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+                addResponseDerivatives(system, c, 1, g, H);
+                system.freeSweepDerivative(c, dQ);
+                double rate = 0;
+                const std::vector<int>& free = system.freeCoordinates();
+                for (std::size_t i = 0; i < free.size(); ++i) rate += g[free[i]] * dQ[static_cast<Eigen::Index>(i)];
+                const bool rises = generalResponse(m.load).risesWithLoad(m.load);
+                EXPECT_EQ(rate > 0, rises) << (force ? "force" : "moment") << " along " << sign << " axis " << axis;
+                EXPECT_GT(std::abs(rate), 1e-6);
+            }
 }
 
 }  // namespace
