@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 RestResponse restResponse(const VariantOutcome& v) {
-    if (v.tree) return {v.rest_response, v.response_lo, v.response_hi};
+    // The tree's from its rest, as its curve is: exactly {0, 0, 0} where there is no zone.
+    if (v.tree) return {0, v.response_lo - v.rest_response, v.response_hi - v.rest_response};
     const double rest = jointAngles(v.rest_pose).flexion_deg;
     if (v.zone.lo.empty()) return {rest, rest, rest};
     return {rest, v.zone.lo[0], v.zone.hi[0]};  // theta_deg comes first

@@ -13,8 +13,9 @@ namespace ankle {
 double meanAbsoluteDifference(const Curve& approach, const Curve& reference);
 
 // A variant's response at its rest by the rest rule, and the response's range over its
-// neutral zone, in the response's unit: the flexion [deg] on the two-body path, the tree
-// path's response (model/tree_zone.h's TreeResponseRange).
+// neutral zone, in the response's unit and on one scale: the flexion [deg] on the two-body
+// path, the tree path's response measured from its rest (model/tree_zone.h's
+// TreeResponseRange).
 struct RestResponse {
     double rest = 0, lo = 0, hi = 0;
 };
