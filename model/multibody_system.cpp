@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "description/joint_types.h"
-#include "description/response_quantity.h"
 #include "model/force_elements.h"
 #include "model/pose_angles.h"
 
@@ -80,7 +79,12 @@ private:
 }  // namespace
 
 MultibodySystem::MultibodySystem(const ModelDescription& model)
-    : model_(model), kinematics_(model_), forces_(model_, kinematics_), matter_(system_), force_subsystem_(system_) {
+    : model_(model),
+      kinematics_(model_),
+      forces_(model_, kinematics_),
+      response_(generalResponse(model_.load)),
+      matter_(system_),
+      force_subsystem_(system_) {
     const int n = kinematics_.coordinateCount();
     start_ = Eigen::VectorXd::Zero(n);
     std::vector<bool> held(n, false);
@@ -151,11 +155,9 @@ double MultibodySystem::coordinateValue(const Eigen::VectorXd& q, int i) const {
     return kinematics_.mobilities()[i].rotation ? kDegPerRad * q[i] : q[i];
 }
 
-std::string MultibodySystem::responseColumn() const { return generalResponse(model_.load).column(); }
-
 double MultibodySystem::response(const Configuration& c) const {
     const Pose& loaded = c.bodies[forces_.loadedBody()];
-    switch (generalResponse(model_.load).motion) {
+    switch (response_.motion) {
         case ResponseQuantity::Motion::Displacement:
             return loaded.toFixed(forces_.loadPoint()).dot(forces_.sweepAxis());
         case ResponseQuantity::Motion::Inversion: return inversionDeg(loaded.R);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "description/description.h"
+#include "description/response_quantity.h"
 #include "model/multibody_forces.h"
 #include "model/tree_kinematics.h"
 
@@ -51,7 +52,7 @@ public:
 
     // The response column (`dtheta_deg`, `dinversion_deg`, `dinternal_rotation_deg`,
     // `displacement_mm`) and the response at c, before the rest's is taken off.
-    std::string responseColumn() const;
+    std::string responseColumn() const { return response_.column(); }
     double response(const Configuration& c) const;
     // The sweep's column (`moment_Nm` or `force_N`).
     std::string sweepColumn() const { return forces_.forceSweep() ? "force_N" : "moment_Nm"; }
@@ -69,6 +70,7 @@ private:
     ModelDescription model_;
     TreeKinematics kinematics_;
     MultibodyForces forces_;
+    ResponseQuantity response_;  // the sweep's
     std::vector<int> free_;
     Eigen::VectorXd start_;
     SimTK::MultibodySystem system_;

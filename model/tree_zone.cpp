@@ -56,50 +56,17 @@ public:
     // Centres the barrier at weight t from (q, s); false where Newton stalls or the goal
     // runs off (an unbounded set).
     bool centre(Eigen::VectorXd& q, double& s, double t, int& steps) const {
-        const int n = dofs() + (goal_ == Goal::PhaseOne ? 1 : 0);
-        Eigen::VectorXd g(n), step(n);
-        Eigen::MatrixXd H(n, n);
-        for (int it = 0; it < 200; ++it) {
-            double f = 0;
-            if (!evaluate(q, s, t, f, &g, &H)) return false;
-            ++steps;
-            bool found = false;
-            double lambda = 0;
-            for (int tries = 0; tries < 30 && !found; ++tries) {
-                Eigen::MatrixXd A = H;
-                A.diagonal().array() += lambda;
-                const Eigen::LLT<Eigen::MatrixXd> llt(A);
-                if (llt.info() == Eigen::Success) {
-                    step = -llt.solve(g);
-                    found = step.allFinite() && g.dot(step) < 0;
-                }
-                if (!found)
-                    lambda = lambda == 0 ? 1e-12 * std::max(1.0, H.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
-            }
-            if (!found) return false;
-            const double decrement = -g.dot(step);
-            // Centred: the Newton decrement (scale-free for a barrier) is small, or below
-            // what f, which grows with t, can resolve.
-            if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
-            bool accepted = false;
-            for (double a = 1; a > 1e-14; a *= 0.5) {
-                const Eigen::VectorXd p = displaced(q, a * step);
-                const double trial_s = goal_ == Goal::PhaseOne ? s + a * step[dofs()] : s;
-                double trial_f = 0;
-                if (evaluate(p, trial_s, t, trial_f, nullptr, nullptr) && trial_f <= f - 1e-4 * a * decrement) {
-                    q = p;
-                    s = trial_s;
-                    accepted = true;
-                    break;
-                }
-            }
-            if (!accepted) return decrement < 1e-8;  // at roundoff: as centred as it gets
-            if (q.cwiseAbs().maxCoeff() > kFar) return false;
-        }
-        return false;
+        return centreBarrier(*this, q, s, t, steps);
     }
 
 private:
+    template <class Barrier, class Point>
+    friend bool ankle::centreBarrier(const Barrier& b, Point& point, double& s, double t, int& steps);
+    using Vector = Eigen::VectorXd;
+    using Matrix = Eigen::MatrixXd;
+    static constexpr int kCentringSteps = 200;
+    static constexpr bool kCentredAtCap = false;
+
     struct Limit {
         double sign = 1, limit_mm = 0;
     };
@@ -112,6 +79,21 @@ private:
 
     double h(std::size_t i, const Configuration& c) const {
         return limits_[i].sign * (forces_.measure(forces_.elements()[i], c) - limits_[i].limit_mm);
+    }
+
+    int unknowns() const { return dofs() + (phaseOne() ? 1 : 0); }
+    bool phaseOne() const { return goal_ == Goal::PhaseOne; }
+    bool farAway(const Eigen::VectorXd& q) const { return q.cwiseAbs().maxCoeff() > kFar; }
+    static double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.dot(b); }
+
+    // step = −(H + λI)⁻¹ g by Cholesky; false where H + λI is not positive definite.
+    bool newtonStep(const Eigen::MatrixXd& H, double lambda, const Eigen::VectorXd& g, Eigen::VectorXd& step) const {
+        shifted_ = H;
+        shifted_.diagonal().array() += lambda;
+        llt_.compute(shifted_);
+        if (llt_.info() != Eigen::Success) return false;
+        step = -llt_.solve(g);
+        return true;
     }
 
     Eigen::VectorXd displaced(const Eigen::VectorXd& q, const Eigen::VectorXd& step) const {
@@ -170,7 +152,7 @@ private:
                   Eigen::MatrixXd* H) const {
         const bool phase_one = goal_ == Goal::PhaseOne;
         const int m = dofs();
-        Configuration c;
+        Configuration& c = config_;
         system_.configure(q, c);
         f = t * goal(q, c, s);
         if (g) {
@@ -178,7 +160,10 @@ private:
             H->setZero();
         }
         double g_s = 0, h_ss = 0;
-        Eigen::VectorXd h_xs = Eigen::VectorXd::Zero(m), dh(m);
+        Eigen::VectorXd& h_xs = h_xs_;
+        Eigen::VectorXd& dh = dh_;
+        h_xs.setZero(m);
+        dh.resize(m);
         for (std::size_t i = 0; i < limits_.size(); ++i) {
             const double a = (phase_one ? s : 0) - h(i, c);
             if (!(a > 0)) return false;
@@ -222,6 +207,10 @@ private:
     int coordinate_ = 0;
     double sign_ = 1;
     mutable MultibodyLoads unit_;
+    mutable Configuration config_;  // evaluate()'s workspaces
+    mutable Eigen::VectorXd h_xs_, dh_;
+    mutable Eigen::MatrixXd shifted_;
+    mutable Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 
 TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
@@ -230,8 +219,15 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
     const int m = barrier.constraints();
     if (m == 0) return zone;
 
+    // A start already inside Z by the interior's depth is an interior point. Else phase I's
+    // first gap is the start's largest constraint's size: its centre is then a few Newton
+    // steps away, where a gap of 1e-3 mm from a start millimetres outside Z takes hundreds
+    // of damped ones (a knee's, for one).
     Eigen::VectorXd interior = from;
-    if (!findInterior(barrier, interior, barrier.maxLimit(from), zone.newton_steps)) return zone;
+    const double limit = barrier.maxLimit(from);
+    if (!(limit < -kInteriorDepth_mm) &&
+        !findInterior(barrier, interior, limit, zone.newton_steps, std::max(1e-3, std::abs(limit))))
+        return zone;
 
     zone.exists = true;
     zone.rest = interior;

@@ -54,42 +54,6 @@ void ZoneBarrier::setGoal(Goal goal, int coordinate, double sign) {
     sign_ = sign;
 }
 
-bool ZoneBarrier::centre(Pose& pose, double& s, double t, int& steps) const {
-    const int m = n_ + (goal_ == Goal::PhaseOne ? 1 : 0);
-    BigVector g(m), step(m);
-    BigMatrix K(m, m);
-    for (int it = 0; it < 100; ++it) {
-        double f = 0;
-        if (!evaluate(pose, s, t, f, &g, &K)) return false;
-        ++steps;
-        double lambda = 0;
-        bool found = false;
-        for (int tries = 0; tries < 30 && !found; ++tries) {
-            if (newtonStep(K, lambda, g, step)) found = step.allFinite() && dot(g, step) < 0;
-            if (!found) lambda = lambda == 0 ? 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
-        }
-        if (!found) return false;
-        const double decrement = -dot(g, step);
-        // Centred: the Newton decrement (scale-free for a barrier) is small, or below
-        // what f, which grows with t, can resolve.
-        if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
-        bool accepted = false;
-        for (double a = 1; a > 1e-14; a *= 0.5) {
-            const Pose p = displaced(pose, a * step);
-            const double trial_s = goal_ == Goal::PhaseOne ? s + a * step[n_] : s;
-            double trial_f = 0;
-            if (evaluate(p, trial_s, t, trial_f, nullptr, nullptr) && trial_f <= f - 1e-4 * a * decrement) {
-                pose = p;
-                s = trial_s;
-                accepted = true;
-                break;
-            }
-        }
-        if (!accepted) return decrement < 1e-8;  // at roundoff: as centred as it gets
-    }
-    return true;
-}
-
 double ZoneBarrier::h(const Limit& c, const Pose& pose, bool in_plane) {
     if (in_plane) {
         const PlanarArm arm(pose, c.on_moving_mm, c.on_fixed_mm);

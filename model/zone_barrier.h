@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "description/joint_types.h"
@@ -29,6 +30,9 @@ struct Limit {
 using BigVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1>;
 using BigMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 7, 7>;
 
+template <class Barrier, class Point>
+bool centreBarrier(const Barrier& b, Point& point, double& s, double t, int& steps);
+
 // The barrier problems over Z, in the joint's generalized displacements u (plus, for the
 // phase-I problem, the bound s on every constraint).
 class ZoneBarrier {
@@ -43,9 +47,18 @@ public:
     void setGoal(Goal goal, int coordinate = 0, double sign = 1);
 
     // Centres the barrier at weight t from (pose, s); false if Newton stalled.
-    bool centre(Pose& pose, double& s, double t, int& steps) const;
+    bool centre(Pose& pose, double& s, double t, int& steps) const { return centreBarrier(*this, pose, s, t, steps); }
 
 private:
+    template <class Barrier, class Point>
+    friend bool centreBarrier(const Barrier& b, Point& point, double& s, double t, int& steps);
+    using Vector = BigVector;
+    using Matrix = BigMatrix;
+    static constexpr int kCentringSteps = 100;
+    static constexpr bool kCentredAtCap = true;
+    int unknowns() const { return n_ + (phaseOne() ? 1 : 0); }
+    bool phaseOne() const { return goal_ == Goal::PhaseOne; }
+    bool farAway(const Pose&) const { return false; }  // an unbounded goal stalls the centring instead
     // The constraint's value; `in_plane`: by the planar fast path's arithmetic (same bits).
     static double h(const Limit& c, const Pose& pose, bool in_plane = false);
     bool inPlane(const Pose& pose) const { return planar_ && planarPose(pose); }
@@ -92,6 +105,49 @@ private:
     double sign_ = 1;
 };
 
+// Centres barrier b at weight t from (point, s) by damped Newton on its f, the step's
+// Hessian shifted until it is positive definite; true when centred (the Newton decrement,
+// scale-free for a barrier, is small, or below what f, which grows with t, can resolve),
+// false where Newton stalls or b.farAway(point). Any barrier with evaluate(), newtonStep(),
+// dot(), displaced(), farAway(), phaseOne(), unknowns(), its step cap kCentringSteps and
+// kCentredAtCap, the answer at that cap: ZoneBarrier's and the tree zone's
+// (model/tree_zone.cpp).
+template <class Barrier, class Point>
+bool centreBarrier(const Barrier& b, Point& point, double& s, double t, int& steps) {
+    const int n = b.unknowns();
+    typename Barrier::Vector g(n), step(n);
+    typename Barrier::Matrix K(n, n);
+    for (int it = 0; it < Barrier::kCentringSteps; ++it) {
+        double f = 0;
+        if (!b.evaluate(point, s, t, f, &g, &K)) return false;
+        ++steps;
+        double lambda = 0;
+        bool found = false;
+        for (int tries = 0; tries < 30 && !found; ++tries) {
+            if (b.newtonStep(K, lambda, g, step)) found = step.allFinite() && b.dot(g, step) < 0;
+            if (!found) lambda = lambda == 0 ? 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff()) : 10 * lambda;
+        }
+        if (!found) return false;
+        const double decrement = -b.dot(g, step);
+        if (decrement < 1e-9 || decrement < 1e-13 * std::abs(f)) return true;
+        bool accepted = false;
+        for (double a = 1; a > 1e-14; a *= 0.5) {
+            const Point p = b.displaced(point, a * step);
+            const double trial_s = b.phaseOne() ? s + a * step[n - 1] : s;
+            double trial_f = 0;
+            if (b.evaluate(p, trial_s, t, trial_f, nullptr, nullptr) && trial_f <= f - 1e-4 * a * decrement) {
+                point = p;
+                s = trial_s;
+                accepted = true;
+                break;
+            }
+        }
+        if (!accepted) return decrement < 1e-8;  // at roundoff: as centred as it gets
+        if (b.farAway(point)) return false;
+    }
+    return Barrier::kCentredAtCap;
+}
+
 // Barrier weights grow by this factor; the path ends when m/t, the bound on the
 // objective's distance from its optimum, is below the gap.
 constexpr double kGrowth = 100;
@@ -113,14 +169,14 @@ constexpr double kInteriorDepth_mm = 1e-9;
 
 // Phase I from `interior`, where the largest constraint is `limit`: the smallest s with
 // every h_i ≤ s, far enough to tell an interior from none. True where it finds one, and
-// `interior` is then inside Z.
+// `interior` is then inside Z. The path starts at s = max(0, limit) + margin with the gap
+// m/t = margin [mm].
 template <class Barrier, class Point>
-bool findInterior(Barrier& b, Point& interior, double limit, int& steps) {
+bool findInterior(Barrier& b, Point& interior, double limit, int& steps, double margin_mm = 1e-3) {
     const int m = b.constraints();
-    constexpr double kMargin_mm = 1e-3;
-    double s = std::max(0.0, limit) + kMargin_mm;
+    double s = std::max(0.0, limit) + margin_mm;
     b.setGoal(Barrier::Goal::PhaseOne);
-    for (double t = m / kMargin_mm; t < 1e16; t *= kGrowth) {
+    for (double t = m / margin_mm; t < 1e16; t *= kGrowth) {
         if (!b.centre(interior, s, t, steps)) return false;
         if (s < 0) return true;
         if (s - m / t > -kInteriorDepth_mm) return false;  // the minimax of the h_i is ≥ −depth

@@ -24,9 +24,10 @@ import os
 import random
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
+
+from command_checks import check, finish, run
 
 # The known slack factors (a fixed draw in [0.97, 1.02]).
 FACTORS = {"ATT": 0.985, "TC": 1.012, "PTT": 0.974, "ATF": 1.004, "CF": 0.993, "PTF": 1.017}
@@ -34,19 +35,6 @@ FACTORS = {"ATT": 0.985, "TC": 1.012, "PTT": 0.974, "ATF": 1.004, "CF": 0.993, "
 # The free joint's: FACTORS but TC's, which at 1.012 leaves TC slack over the whole sweep
 # but at its end, where the fit then sits on the kink of the law (see the report).
 FREE_FACTORS = {**FACTORS, "TC": 0.992}
-
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL " + what, flush=True)
-
-
-def run(ankle, args):
-    return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
-
 
 def read_csv(path):
     with open(path, encoding="utf-8") as f:
@@ -268,11 +256,7 @@ def main():
             check(os.path.isfile(os.path.join(nc, name)), f"not converged: {name} was not written")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)")
-        return 1
-    print("all calibrate checks passed")
-    return 0
+    return finish()
 
 
 if __name__ == "__main__":

@@ -19,24 +19,12 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 
+from command_checks import check, finish, run
+
 KNOWN = {"ACLpl": 1.12, "LCL": 0.9}
-
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL " + what, flush=True)
-
-
-def run(ankle, args):
-    return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
-
 
 def stiffness(text, name):
     return float(re.search(r'<ligament name="%s"[^>]*stiffness="([^"]+)"' % name, text).group(1))
@@ -137,11 +125,7 @@ def main():
                      "force 150 N is outside the model's range [-100, 100] N")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)")
-        return 1
-    print("all tree calibrate checks passed")
-    return 0
+    return finish()
 
 
 if __name__ == "__main__":

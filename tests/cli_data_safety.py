@@ -27,33 +27,12 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
+
+from command_checks import check, failures, finish, run
 
 TIMEOUT_S = 600.0
 QUICK_S = 10.0
 SKIP = 77
-
-failures = []
-
-
-def check(ok, what, result=None):
-    if ok:
-        return
-    text = "FAIL " + what
-    if result is not None:
-        text += f"\n    exit {result.returncode}\n    stdout: {result.stdout[-2000:]!r}"
-        text += f"\n    stderr: {result.stderr[-2000:]!r}"
-    failures.append(text)
-    print(text, flush=True)
-
-
-def run(ankle, args, cwd=None):
-    start = time.monotonic()
-    r = subprocess.run([ankle] + args, cwd=cwd, capture_output=True, text=True, errors="replace",
-                       timeout=TIMEOUT_S, stdin=subprocess.DEVNULL)
-    r.elapsed = time.monotonic() - start
-    return r
-
 
 def snapshot(directory):
     """Every file under `directory` (the lock aside) with its bytes."""
@@ -272,8 +251,7 @@ def main():
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if failures:
-        print(f"{len(failures)} failures")
-        return 1
+        return finish()
     if not mounted:
         return SKIP
     print("all data-safety checks passed")

@@ -15,9 +15,10 @@ import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
+
+from command_checks import check, failures, finish, run
 
 REASONS = {"no_convergence", "dislocation", "unstable", "neutral", "non_finite"}
 PATHS = {"newton", "assembler", "ipopt"}
@@ -46,16 +47,6 @@ UNSOLVABLE = """<?xml version="1.0"?>
   <solver subdivisions="1" assembler_iterations="200" ipopt_iterations="50"/>
 </ankle_model>
 """
-
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL", what, flush=True)
-    return ok
-
 
 def reject_constant(name):
     raise ValueError(f"non-finite number {name} in JSON")
@@ -124,8 +115,7 @@ def check_json(path, case, csv_rows):
 
 
 def solve(ankle, model, out):
-    return subprocess.run([ankle, "solve", model, "--out", out], capture_output=True, text=True, timeout=300,
-                          stdin=subprocess.DEVNULL)
+    return run(ankle, ["solve", model, "--out", out], timeout=300)
 
 
 def main():
@@ -172,11 +162,7 @@ def main():
             print(r.stdout)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)")
-        return 1
-    print("failed points carry a reason; no NaN or infinity in the output files")
-    return 0
+    return finish()
 
 
 if __name__ == "__main__":

@@ -23,20 +23,14 @@ usage: cli_statistics.py --ankle PATH/TO/ankle
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
-failures = []
+from command_checks import check, finish, run
 
 
 def fail(case, why):
-    failures.append(f"FAIL {case}: {why}")
-    print(failures[-1], flush=True)
-
-
-def run(ankle, args):
-    return subprocess.run([ankle] + args, capture_output=True, text=True, timeout=600)
+    check(False, f"{case}: {why}")
 
 
 def one_approach(ankle, tmp):
@@ -115,7 +109,7 @@ def main():
             r = run(ankle, ["study", "--models", "30", "--threads", t, "--quiet", "--out", d])
             if r.returncode != 0:
                 fail("summary", f"study exited {r.returncode}: {r.stderr}")
-                return
+                return finish()
         s1 = open(os.path.join(one, "summary.json"), "rb").read()
         if s1 != open(os.path.join(two, "summary.json"), "rb").read():
             fail("summary", "summary.json differs between 1 and 2 threads")
@@ -206,10 +200,8 @@ def main():
             if os.path.exists(bad):
                 fail("bad input", f"{' '.join(args)} wrote {bad}")
         one_approach(ankle, tmp)
-    if failures:
-        sys.exit(1)
-    print("all statistics checks passed")
+    return finish()
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -12,23 +12,10 @@ import argparse
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
-    return ok
-
-
-def run(ankle, *args):
-    return subprocess.run([ankle, *args], capture_output=True, text=True, timeout=300, stdin=subprocess.DEVNULL)
-
+from command_checks import check, finish, run
 
 def with_rest_strain(model_text, strain):
     # Every ligament of the shipped model is given by slack_factor="1".
@@ -70,7 +57,7 @@ def main():
         with open(model, "w", encoding="utf-8") as f:
             f.write(text)
         written = os.path.join(tmp, "solved.xml")
-        r = run(ankle, "solve", model, "--out", os.path.join(tmp, "solved"), "--write-model", written)
+        r = run(ankle, ["solve", model, "--out", os.path.join(tmp, "solved"), "--write-model", written])
         check(r.returncode == 0, f"solve: exit {r.returncode}, stderr {r.stderr!r}")
         check("rest strains held at the rest" in r.stdout, f"solve: stdout {r.stdout!r}")
         if check(os.path.exists(written), "solve: no --write-model file"):
@@ -84,7 +71,7 @@ def main():
         with open(model, "w", encoding="utf-8") as f:
             f.write(bad)
         out = os.path.join(tmp, "impossible")
-        r = run(ankle, "solve", model, "--out", out)
+        r = run(ankle, ["solve", model, "--out", out])
         check(r.returncode == 3, f"impossible: exit {r.returncode}, expected 3; stderr {r.stderr!r}")
         check(r.stderr.count("\n") == 1 and r.stderr.startswith(model + ": the ligaments cannot be balanced"),
               f"impossible: stderr {r.stderr!r}")
@@ -94,7 +81,7 @@ def main():
         with open(study, "w", encoding="utf-8") as f:
             f.write(STUDY.format(base=os.path.abspath(a.model)))
         out = os.path.join(tmp, "study")
-        r = run(ankle, "study", study, "--models", "5", "--out", out, "--quiet")
+        r = run(ankle, ["study", study, "--models", "5", "--out", out, "--quiet"])
         check(r.returncode == 0, f"study: exit {r.returncode}, stderr {r.stderr!r}")
         accepted = 0
         records = os.path.join(out, "candidates.jsonl")
@@ -112,11 +99,7 @@ def main():
         check(accepted == 5, f"study: {accepted} of 5 candidates accepted")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)")
-        return 1
-    print("a tree model's rest strains solve, fail as the two-body path's do, and hold in the study")
-    return 0
+    return finish()
 
 
 if __name__ == "__main__":
