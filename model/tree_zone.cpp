@@ -220,13 +220,14 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
     if (m == 0) return zone;
 
     // A start already inside Z by the interior's depth is an interior point. Else phase I's
-    // first gap is the start's largest constraint's size: its centre is then a few Newton
-    // steps away, where a gap of 1e-3 mm from a start millimetres outside Z takes hundreds
-    // of damped ones (a knee's, for one).
+    // first gap is the start's largest constraint's size, up to 1 mm: its centre is then a
+    // few Newton steps away, where a gap of 1e-3 mm from a start millimetres outside Z
+    // takes hundreds of damped ones (a knee's, for one); past 1 mm the first barrier is so
+    // flat that its centring stalls on round-off.
     Eigen::VectorXd interior = from;
     const double limit = barrier.maxLimit(from);
     if (!(limit < -kInteriorDepth_mm) &&
-        !findInterior(barrier, interior, limit, zone.newton_steps, std::max(1e-3, std::abs(limit))))
+        !findInterior(barrier, interior, limit, zone.newton_steps, std::clamp(std::abs(limit), 1e-3, 1.0)))
         return zone;
 
     zone.exists = true;
