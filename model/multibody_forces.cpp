@@ -15,7 +15,7 @@ constexpr double kNmmPerNm = 1000.0;
 }  // namespace
 
 MultibodyForces::MultibodyForces(const ModelDescription& model, const TreeKinematics& kinematics)
-    : kinematics_(kinematics) {
+    : kinematics_(kinematics), planar_(planarModel(model)) {
     const auto point = [&](const std::string& body, const Eigen::Vector3d& p) {
         return BodyPoint{kinematics.bodyIndex(body), projected(model, p)};
     };
@@ -81,7 +81,7 @@ MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e)
     w.J.assign(e.points.size(), Matrix3X::Zero(3, k));
     w.Jn = Matrix3X::Zero(3, k);
     w.D.resize(3, k);
-    w.path = PathWork<Eigen::Dynamic>(k);
+    w.path = PathWork<3, Eigen::Dynamic>(k);
     w.grad.resize(k);
     w.K.resize(k, k);
     return w;
@@ -216,20 +216,28 @@ void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const C
     }
     const LawValue v = unit ? *unit : e.at(m);
     if (v.tension_N == 0 && v.stiffness_N_mm == 0) return;
-    // Fixed sizes for an element's usual few coordinates: Eigen unrolls them.
+    if (planar_) assembleSized<2>(e, w, c, v, out, with_stiffness);
+    else assembleSized<3>(e, w, c, v, out, with_stiffness);
+}
+
+template <int Dim>
+void MultibodyForces::assembleSized(const MultibodyElement& e, ElementWork& w, const Configuration& c,
+                                    const LawValue& v, MultibodyLoads& out, bool with_stiffness) const {
+    // Fixed sizes for an element's usual few coordinates: Eigen unrolls them. More take the
+    // 3D workspace (exact in the plane too).
     const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
     switch (k) {
-        case 1: return assemblePath(e, w, c, v, PathWork<1>(k), out, with_stiffness);
-        case 2: return assemblePath(e, w, c, v, PathWork<2>(k), out, with_stiffness);
-        case 3: return assemblePath(e, w, c, v, PathWork<3>(k), out, with_stiffness);
-        case 4: return assemblePath(e, w, c, v, PathWork<4>(k), out, with_stiffness);
-        case 5: return assemblePath(e, w, c, v, PathWork<5>(k), out, with_stiffness);
-        case 6: return assemblePath(e, w, c, v, PathWork<6>(k), out, with_stiffness);
-        default: return assemblePath(e, w, c, v, w.path, out, with_stiffness);
+        case 1: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 1>(k), out, with_stiffness);
+        case 2: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 2>(k), out, with_stiffness);
+        case 3: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 3>(k), out, with_stiffness);
+        case 4: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 4>(k), out, with_stiffness);
+        case 5: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 5>(k), out, with_stiffness);
+        case 6: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 6>(k), out, with_stiffness);
+        default: return assemblePath<3>(e, w, c, v, w.path, out, with_stiffness);
     }
 }
 
-template <class Work>
+template <int Dim, class Work>
 void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c,
                                    const LawValue& v, Work&& b, MultibodyLoads& out, bool with_stiffness) const {
     const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
@@ -247,9 +255,10 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
         const int body = e.points[s].body;
         // A point on the fixed body does not move: its ∂x/∂q and curvature vanish.
         const bool moves = !kinematics_.path(body).empty();
-        Eigen::Vector3d g = Eigen::Vector3d::Zero();
-        if (s > 0) g += us[s - 1];
-        if (s + 1 < np) g -= us[s];
+        using VectorD = Eigen::Matrix<double, Dim, 1>;
+        VectorD g = VectorD::Zero();
+        if (s > 0) g += us[s - 1].head<Dim>();
+        if (s + 1 < np) g -= us[s].head<Dim>();
         if (moves) {
             cur->setZero();
             kinematics_.jacobian(c, body, xs_[s], false, w.columns[s], *cur);
@@ -262,12 +271,13 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
                 if (!moves) b.D = -*prev;
                 else if (!prev_moves) b.D = *cur;
                 else b.D = *cur - *prev;
-                Eigen::Matrix3d P = -us[s - 1] * us[s - 1].transpose();
+                const VectorD u = us[s - 1].head<Dim>();
+                Eigen::Matrix<double, Dim, Dim> P = -u * u.transpose();
                 P.diagonal().array() += 1.0;
                 const auto PD = ((T / ls_[s - 1]) * P * b.D).eval();
                 b.K.noalias() += b.D.transpose() * PD;
             }
-            if (moves) kinematics_.addCurvature(c, body, *cur, T * g, w.columns[s], b.K);
+            if (moves) kinematics_.addCurvature(c, body, *cur, VectorD(T * g), w.columns[s], b.K);
         }
         std::swap(cur, prev);
         prev_moves = moves;

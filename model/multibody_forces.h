@@ -90,12 +90,13 @@ public:
     }
 
 private:
-    // A path's workspaces over its k coordinates, fixed-size for a few.
-    template <int N>
+    // A path's workspaces over its k coordinates, fixed-size for a few; its points' motions
+    // in Dim = 3 coordinates, or in the plane's 2 in a planar model (tree_kinematics.h).
+    template <int Dim, int N>
     struct PathWork {
-        explicit PathWork(Eigen::Index k = 0) : prev(3, k), cur(3, k), D(3, k), grad(k), K(k, k) {}
-        Eigen::Matrix<double, 3, N> prev, cur, D;  // ∂x/∂q at the last point and this one, their difference
-        Eigen::Matrix<double, N, 1> grad;          // ∂m/∂q
+        explicit PathWork(Eigen::Index k = 0) : prev(Dim, k), cur(Dim, k), D(Dim, k), grad(k), K(k, k) {}
+        Eigen::Matrix<double, Dim, N> prev, cur, D;  // ∂x/∂q at the last point and this one, their difference
+        Eigen::Matrix<double, N, 1> grad;            // ∂m/∂q
         Eigen::Matrix<double, N, N> K;
     };
     // An element's share of the coordinates: those that move any of its points (the union
@@ -109,13 +110,17 @@ private:
         Matrix3X Jn, D;
         Eigen::VectorXd grad;  // ∂m/∂q
         Eigen::MatrixXd K;
-        PathWork<Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
+        PathWork<3, Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
     };
     ElementWork workFor(const MultibodyElement& e) const;
     // `unit`: the law's value to take in place of the element's own (measureDerivatives()).
     void addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
                  bool with_stiffness, const LawValue* unit = nullptr) const;
-    template <class Work>
+    // The path's derivatives in Dim coordinates (2 in a planar model), in a workspace of its size.
+    template <int Dim>
+    void assembleSized(const MultibodyElement& e, ElementWork& w, const Configuration& c, const LawValue& v,
+                       MultibodyLoads& out, bool with_stiffness) const;
+    template <int Dim, class Work>
     void assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c, const LawValue& v,
                       Work&& b, MultibodyLoads& out, bool with_stiffness) const;
     void addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
@@ -130,6 +135,7 @@ private:
 
     const TreeKinematics& kinematics_;
     std::vector<MultibodyElement> elements_;  // ligaments first, then contacts
+    bool planar_ = false;                     // every point and motion in the x–y plane (description/joint_types.h)
     int ligament_count_ = 0;
     int loaded_body_ = 0;
     bool force_sweep_ = false;

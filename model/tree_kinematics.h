@@ -59,15 +59,18 @@ public:
     // rotates but does not translate): coordinate path(b)[k]'s derivative into J's column
     // columns[k], J's other columns left as they are. With columns = path(b) and J zeroed
     // (3 × n), the whole Jacobian; with an element's own columns, its share of it.
-    // J is 3 × n, or fixed-size for an element's few coordinates.
-    template <class Matrix3K>
+    // J is 3 × n, or fixed-size for an element's few coordinates. In a planar model J may
+    // have 2 rows, the plane's x and y: there every rotation axis is along z and every
+    // point in z = 0, so ∂x/∂q's z row vanishes.
+    template <class MatrixDK>
     void jacobian(const Configuration& c, int body, const Eigen::Vector3d& x, bool direction,
-                  const std::vector<int>& columns, Matrix3K& J) const;
+                  const std::vector<int>& columns, MatrixDK& J) const;
     // Adds Σ g·∂²x/∂q∂q to H for that point or direction, from its Jacobian J, in the same
-    // columns (and rows).
-    template <class Matrix3K, class MatrixKK>
-    void addCurvature(const Configuration& c, int body, const Matrix3K& J, const Eigen::Vector3d& g,
-                      const std::vector<int>& columns, MatrixKK& H) const;
+    // columns (and rows); g has J's rows.
+    template <class MatrixDK, class MatrixKK>
+    void addCurvature(const Configuration& c, int body, const MatrixDK& J,
+                      const Eigen::Matrix<double, MatrixDK::RowsAtCompileTime, 1>& g, const std::vector<int>& columns,
+                      MatrixKK& H) const;
 
 private:
     struct JointInfo {
@@ -84,28 +87,43 @@ private:
     std::vector<std::vector<int>> path_;
 };
 
-template <class Matrix3K>
+template <class MatrixDK>
 void TreeKinematics::jacobian(const Configuration& c, int body, const Eigen::Vector3d& x, bool direction,
-                              const std::vector<int>& columns, Matrix3K& J) const {
+                              const std::vector<int>& columns, MatrixDK& J) const {
     const std::vector<int>& path = path_[body];
     for (std::size_t k = 0; k < path.size(); ++k) {
         const int m = path[k];
-        if (mobilities_[m].rotation)
-            J.col(columns[k]) = c.axis[m].cross(direction ? x : Eigen::Vector3d(x - c.centre[m]));
-        else if (direction) J.col(columns[k]).setZero();
-        else J.col(columns[k]) = c.axis[m];
+        const Eigen::Vector3d& a = c.axis[m];
+        if constexpr (MatrixDK::RowsAtCompileTime == 2) {
+            // a = a_z ẑ: a × v = a_z (−v_y, v_x), the same products as the 3D cross product
+            // less those by the vanishing z entries.
+            if (mobilities_[m].rotation) {
+                const Eigen::Vector2d v =
+                    direction ? Eigen::Vector2d(x.head<2>()) : Eigen::Vector2d(x.head<2>() - c.centre[m].head<2>());
+                J.col(columns[k]) = Eigen::Vector2d(-(a.z() * v.y()), a.z() * v.x());
+            } else if (direction) J.col(columns[k]).setZero();
+            else J.col(columns[k]) = a.head<2>();
+        } else {
+            if (mobilities_[m].rotation) J.col(columns[k]) = a.cross(direction ? x : Eigen::Vector3d(x - c.centre[m]));
+            else if (direction) J.col(columns[k]).setZero();
+            else J.col(columns[k]) = a;
+        }
     }
 }
 
-template <class Matrix3K, class MatrixKK>
-void TreeKinematics::addCurvature(const Configuration& c, int body, const Matrix3K& J, const Eigen::Vector3d& g,
+template <class MatrixDK, class MatrixKK>
+void TreeKinematics::addCurvature(const Configuration& c, int body, const MatrixDK& J,
+                                  const Eigen::Matrix<double, MatrixDK::RowsAtCompileTime, 1>& g,
                                   const std::vector<int>& columns, MatrixKK& H) const {
+    using VectorD = Eigen::Matrix<double, MatrixDK::RowsAtCompileTime, 1>;
     const std::vector<int>& path = path_[body];
     for (std::size_t outer = 0; outer < path.size(); ++outer) {
         const int l = path[outer];
         if (!mobilities_[l].rotation) continue;
-        // g·(a_l × J_i) = (g × a_l)·J_i
-        const Eigen::Vector3d ga = g.cross(c.axis[l]);
+        // g·(a_l × J_i) = (g × a_l)·J_i; in the plane g × a_z ẑ = a_z (g_y, −g_x).
+        VectorD ga;
+        if constexpr (VectorD::RowsAtCompileTime == 2) ga = VectorD(g.y() * c.axis[l].z(), -(g.x() * c.axis[l].z()));
+        else ga = g.cross(c.axis[l]);
         const int cl = columns[outer];
         for (std::size_t inner = outer; inner < path.size(); ++inner) {
             const int ci = columns[inner];
