@@ -156,8 +156,11 @@ private:
 
 void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
     if (K.size() == 0 || !K.allFinite()) return;
-    const Eigen::MatrixXd S = 0.5 * (K + K.transpose());
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S, Eigen::EigenvaluesOnly);
+    // Workspaces kept from one point to the next: the same sizes, so nothing is allocated.
+    thread_local Eigen::MatrixXd S;
+    thread_local Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+    S.noalias() = 0.5 * (K + K.transpose());
+    eig.compute(S, Eigen::EigenvaluesOnly);
     e.min_eigenvalue = eig.eigenvalues().minCoeff();
     const double max = eig.eigenvalues().maxCoeff();
     if (e.solved && e.min_eigenvalue < -StaticsSolver::kNearSingular * std::abs(max)) {

@@ -1,10 +1,26 @@
 #include "model/tree_kinematics.h"
 
-#include <Eigen/Geometry>
+#include <cmath>
 
 #include "description/joint_types.h"
 
 namespace ankle {
+namespace {
+
+// R times the rotation by the angle about the axis'th unit vector: Eigen's AngleAxis matrix
+// entry for entry (its axis's diagonal entry (1 − cos) + cos), the product less the terms
+// by that matrix's zero entries, which add nothing.
+Eigen::Matrix3d rotatedAbout(const Eigen::Matrix3d& R, int axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    Eigen::Matrix3d out;
+    out.col(i) = R.col(i) * c + R.col(j) * s;
+    out.col(j) = R.col(i) * -s + R.col(j) * c;
+    out.col(axis) = R.col(axis) * ((1 - c) + c);
+    return out;
+}
+
+}  // namespace
 
 TreeKinematics::TreeKinematics(const ModelDescription& model) {
     for (const Body& b : model.bodies) body_names_.push_back(b.name);
@@ -72,7 +88,7 @@ void TreeKinematics::configure(const Eigen::VectorXd& q, Configuration& out) con
                 const int axis = mobilities_[m].axis;
                 out.axis[m] = R.col(axis);
                 out.centre[m] = child_centre;
-                R = R * Eigen::AngleAxisd(q[m], Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+                R = rotatedAbout(R, axis, q[m]);
             }
         Pose& child = out.bodies[info.child];
         child.R = R;
