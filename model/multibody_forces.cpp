@@ -69,6 +69,11 @@ MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e)
         for (int m : kinematics_.path(p.body))
             if (std::find(w.coordinates.begin(), w.coordinates.end(), m) == w.coordinates.end())
                 w.coordinates.push_back(m);
+    // Ascending, so that those of one joint or one chain make a block of Q and K.
+    std::sort(w.coordinates.begin(), w.coordinates.end());
+    if (!w.coordinates.empty() &&
+        w.coordinates.back() - w.coordinates.front() + 1 == static_cast<int>(w.coordinates.size()))
+        w.first = w.coordinates.front();
     for (const BodyPoint& p : e.points) {
         std::vector<int> columns;
         for (int m : kinematics_.path(p.body))
@@ -240,7 +245,6 @@ void MultibodyForces::assembleSized(const MultibodyElement& e, ElementWork& w, c
 template <int Dim, class Work>
 void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c,
                                    const LawValue& v, Work&& b, MultibodyLoads& out, bool with_stiffness) const {
-    const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
     // m = Σ |x_{s+1} − x_s|, ∂m/∂x_s = u_{s−1} − u_s.
     const std::size_t np = e.points.size();
     const std::vector<Eigen::Vector3d>& us = us_;
@@ -282,22 +286,28 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
         std::swap(cur, prev);
         prev_moves = moves;
     }
-    const std::vector<int>& q = w.coordinates;
-    for (Eigen::Index i = 0; i < k; ++i) out.Q[q[i]] -= T * b.grad[i];
-    if (!with_stiffness) return;
-    b.K.noalias() += v.stiffness_N_mm * b.grad * b.grad.transpose();
-    for (Eigen::Index j = 0; j < k; ++j)
-        for (Eigen::Index i = 0; i < k; ++i) out.K(q[i], q[j]) += b.K(i, j);
+    if (with_stiffness) b.K.noalias() += v.stiffness_N_mm * b.grad * b.grad.transpose();
+    scatter(w, T, b.grad, b.K, out, with_stiffness);
 }
 
-void MultibodyForces::scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const {
+template <class Grad, class Stiffness>
+void MultibodyForces::scatter(const ElementWork& w, double tension_N, const Grad& grad, const Stiffness& K,
+                              MultibodyLoads& out, bool with_stiffness) const {
+    const Eigen::Index k = grad.size();
+    constexpr int N = Stiffness::RowsAtCompileTime;
+    if constexpr (N != Eigen::Dynamic) {
+        // Fixed-size blocks for a fixed-size K: unrolled.
+        if (w.first >= 0) {
+            out.Q.template segment<N>(w.first) -= tension_N * grad;
+            if (with_stiffness) out.K.template block<N, N>(w.first, w.first) += K;
+            return;
+        }
+    }
     const std::vector<int>& q = w.coordinates;
-    const std::size_t k = q.size();
-    for (std::size_t a = 0; a < k; ++a) out.Q[q[a]] -= tension_N * w.grad[static_cast<Eigen::Index>(a)];
+    for (Eigen::Index i = 0; i < k; ++i) out.Q[q[i]] -= tension_N * grad[i];
     if (!with_stiffness) return;
-    for (std::size_t b = 0; b < k; ++b)
-        for (std::size_t a = 0; a < k; ++a)
-            out.K(q[a], q[b]) += w.K(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+    for (Eigen::Index j = 0; j < k; ++j)
+        for (Eigen::Index i = 0; i < k; ++i) out.K(q[i], q[j]) += K(i, j);
 }
 
 void MultibodyForces::addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c,
@@ -327,7 +337,7 @@ void MultibodyForces::addSpherePlane(const MultibodyElement& e, ElementWork& w, 
         kinematics_.addCurvature(c, on_plane.body, Jp, -T * normal, w.columns[1], w.K);
         kinematics_.addCurvature(c, on_plane.body, w.Jn, T * d, w.columns[1], w.K);
     }
-    scatter(w, T, out, with_stiffness);
+    scatter(w, T, w.grad, w.K, out, with_stiffness);
 }
 
 }  // namespace ankle

@@ -104,7 +104,8 @@ private:
     // workspaces its derivatives are assembled in (over those coordinates alone, then
     // added into Q and K), sized once.
     struct ElementWork {
-        std::vector<int> coordinates;
+        std::vector<int> coordinates;           // ascending
+        int first = -1;                         // the first where they are consecutive
         std::vector<std::vector<int>> columns;  // per point: path(body)[k]'s index in coordinates
         std::vector<Matrix3X> J;                // per point: ∂x/∂q
         Matrix3X Jn, D;
@@ -125,8 +126,10 @@ private:
                       Work&& b, MultibodyLoads& out, bool with_stiffness) const;
     void addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
                         bool with_stiffness, const LawValue* unit = nullptr) const;
-    // Q −= T ∂m/∂q and K += the element's K, from its coordinates to all.
-    void scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const;
+    // Q −= T ∂m/∂q and K += the element's K (grad and K over its coordinates), into all.
+    template <class Grad, class Stiffness>
+    void scatter(const ElementWork& w, double tension_N, const Grad& grad, const Stiffness& K, MultibodyLoads& out,
+                 bool with_stiffness) const;
     // A moment [N·mm] on the loaded body, constant in the fixed frame.
     void addMoment(const Eigen::Vector3d& M, const Configuration& c, MultibodyLoads& out, bool with_stiffness) const;
     // A force [N] at a point of a body, constant in the fixed frame.
