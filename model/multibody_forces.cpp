@@ -60,7 +60,15 @@ MultibodyForces::MultibodyForces(const ModelDescription& model, const TreeKinema
     load_point_mm_ = projected(model, ld.point_mm);
     constant_moment_Nmm_ = kNmmPerNm * ld.constant_moment_Nm;
     constant_force_N_ = ld.constant_force_N;
-    for (const MultibodyElement& e : elements_) work_.push_back(workFor(e));
+    std::size_t most = 0;
+    for (const MultibodyElement& e : elements_) {
+        work_.push_back(workFor(e));
+        most = std::max(most, e.points.size());
+    }
+    // Sized once, for the most points a path has.
+    xs_.resize(most);
+    us_.resize(most);
+    ls_.resize(most);
 }
 
 MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e) const {
@@ -209,9 +217,6 @@ void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const C
     std::vector<Eigen::Vector3d>& xs = xs_;
     std::vector<Eigen::Vector3d>& us = us_;
     std::vector<double>& ls = ls_;
-    xs.resize(np);
-    us.resize(np - 1);
-    ls.resize(np - 1);
     for (std::size_t s = 0; s < np; ++s) xs[s] = location(e.points[s], c);
     for (std::size_t s = 0; s + 1 < np; ++s) {
         const Eigen::Vector3d dseg = xs[s + 1] - xs[s];

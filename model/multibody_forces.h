@@ -148,6 +148,7 @@ private:
     Eigen::Vector3d constant_force_N_;
     mutable std::vector<ElementWork> work_;  // per element
     mutable Matrix3X J_load_;                // 3 × n
+    // A path's points, its segments' directions and lengths.
     mutable std::vector<Eigen::Vector3d> xs_, us_;
     mutable std::vector<double> ls_;
 };
