@@ -15,7 +15,7 @@ constexpr double kNmmPerNm = 1000.0;
 }  // namespace
 
 MultibodyForces::MultibodyForces(const ModelDescription& model, const TreeKinematics& kinematics)
-    : kinematics_(kinematics) {
+    : kinematics_(kinematics), planar_(planarModel(model)) {
     const auto point = [&](const std::string& body, const Eigen::Vector3d& p) {
         return BodyPoint{kinematics.bodyIndex(body), projected(model, p)};
     };
@@ -60,7 +60,15 @@ MultibodyForces::MultibodyForces(const ModelDescription& model, const TreeKinema
     load_point_mm_ = projected(model, ld.point_mm);
     constant_moment_Nmm_ = kNmmPerNm * ld.constant_moment_Nm;
     constant_force_N_ = ld.constant_force_N;
-    for (const MultibodyElement& e : elements_) work_.push_back(workFor(e));
+    std::size_t most = 0;
+    for (const MultibodyElement& e : elements_) {
+        work_.push_back(workFor(e));
+        most = std::max(most, e.points.size());
+    }
+    // Sized once, for the most points a path has.
+    xs_.resize(most);
+    us_.resize(most);
+    ls_.resize(most);
 }
 
 MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e) const {
@@ -69,6 +77,11 @@ MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e)
         for (int m : kinematics_.path(p.body))
             if (std::find(w.coordinates.begin(), w.coordinates.end(), m) == w.coordinates.end())
                 w.coordinates.push_back(m);
+    // Ascending, so that those of one joint or one chain make a block of Q and K.
+    std::sort(w.coordinates.begin(), w.coordinates.end());
+    if (!w.coordinates.empty() &&
+        w.coordinates.back() - w.coordinates.front() + 1 == static_cast<int>(w.coordinates.size()))
+        w.first = w.coordinates.front();
     for (const BodyPoint& p : e.points) {
         std::vector<int> columns;
         for (int m : kinematics_.path(p.body))
@@ -81,7 +94,7 @@ MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e)
     w.J.assign(e.points.size(), Matrix3X::Zero(3, k));
     w.Jn = Matrix3X::Zero(3, k);
     w.D.resize(3, k);
-    w.path = PathWork<Eigen::Dynamic>(k);
+    w.path = PathWork<3, Eigen::Dynamic>(k);
     w.grad.resize(k);
     w.K.resize(k, k);
     return w;
@@ -204,9 +217,6 @@ void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const C
     std::vector<Eigen::Vector3d>& xs = xs_;
     std::vector<Eigen::Vector3d>& us = us_;
     std::vector<double>& ls = ls_;
-    xs.resize(np);
-    us.resize(np - 1);
-    ls.resize(np - 1);
     for (std::size_t s = 0; s < np; ++s) xs[s] = location(e.points[s], c);
     for (std::size_t s = 0; s + 1 < np; ++s) {
         const Eigen::Vector3d dseg = xs[s + 1] - xs[s];
@@ -216,23 +226,30 @@ void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const C
     }
     const LawValue v = unit ? *unit : e.at(m);
     if (v.tension_N == 0 && v.stiffness_N_mm == 0) return;
-    // Fixed sizes for an element's usual few coordinates: Eigen unrolls them.
+    if (planar_) assembleSized<2>(e, w, c, v, out, with_stiffness);
+    else assembleSized<3>(e, w, c, v, out, with_stiffness);
+}
+
+template <int Dim>
+void MultibodyForces::assembleSized(const MultibodyElement& e, ElementWork& w, const Configuration& c,
+                                    const LawValue& v, MultibodyLoads& out, bool with_stiffness) const {
+    // Fixed sizes for an element's usual few coordinates: Eigen unrolls them. More take the
+    // 3D workspace (exact in the plane too).
     const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
     switch (k) {
-        case 1: return assemblePath(e, w, c, v, PathWork<1>(k), out, with_stiffness);
-        case 2: return assemblePath(e, w, c, v, PathWork<2>(k), out, with_stiffness);
-        case 3: return assemblePath(e, w, c, v, PathWork<3>(k), out, with_stiffness);
-        case 4: return assemblePath(e, w, c, v, PathWork<4>(k), out, with_stiffness);
-        case 5: return assemblePath(e, w, c, v, PathWork<5>(k), out, with_stiffness);
-        case 6: return assemblePath(e, w, c, v, PathWork<6>(k), out, with_stiffness);
-        default: return assemblePath(e, w, c, v, w.path, out, with_stiffness);
+        case 1: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 1>(k), out, with_stiffness);
+        case 2: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 2>(k), out, with_stiffness);
+        case 3: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 3>(k), out, with_stiffness);
+        case 4: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 4>(k), out, with_stiffness);
+        case 5: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 5>(k), out, with_stiffness);
+        case 6: return assemblePath<Dim>(e, w, c, v, PathWork<Dim, 6>(k), out, with_stiffness);
+        default: return assemblePath<3>(e, w, c, v, w.path, out, with_stiffness);
     }
 }
 
-template <class Work>
+template <int Dim, class Work>
 void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c,
                                    const LawValue& v, Work&& b, MultibodyLoads& out, bool with_stiffness) const {
-    const Eigen::Index k = static_cast<Eigen::Index>(w.coordinates.size());
     // m = Σ |x_{s+1} − x_s|, ∂m/∂x_s = u_{s−1} − u_s.
     const std::size_t np = e.points.size();
     const std::vector<Eigen::Vector3d>& us = us_;
@@ -247,9 +264,10 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
         const int body = e.points[s].body;
         // A point on the fixed body does not move: its ∂x/∂q and curvature vanish.
         const bool moves = !kinematics_.path(body).empty();
-        Eigen::Vector3d g = Eigen::Vector3d::Zero();
-        if (s > 0) g += us[s - 1];
-        if (s + 1 < np) g -= us[s];
+        using VectorD = Eigen::Matrix<double, Dim, 1>;
+        VectorD g = VectorD::Zero();
+        if (s > 0) g += us[s - 1].head<Dim>();
+        if (s + 1 < np) g -= us[s].head<Dim>();
         if (moves) {
             cur->setZero();
             kinematics_.jacobian(c, body, xs_[s], false, w.columns[s], *cur);
@@ -262,32 +280,39 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
                 if (!moves) b.D = -*prev;
                 else if (!prev_moves) b.D = *cur;
                 else b.D = *cur - *prev;
-                Eigen::Matrix3d P = -us[s - 1] * us[s - 1].transpose();
+                const VectorD u = us[s - 1].head<Dim>();
+                Eigen::Matrix<double, Dim, Dim> P = -u * u.transpose();
                 P.diagonal().array() += 1.0;
                 const auto PD = ((T / ls_[s - 1]) * P * b.D).eval();
                 b.K.noalias() += b.D.transpose() * PD;
             }
-            if (moves) kinematics_.addCurvature(c, body, *cur, T * g, w.columns[s], b.K);
+            if (moves) kinematics_.addCurvature(c, body, *cur, VectorD(T * g), w.columns[s], b.K);
         }
         std::swap(cur, prev);
         prev_moves = moves;
     }
-    const std::vector<int>& q = w.coordinates;
-    for (Eigen::Index i = 0; i < k; ++i) out.Q[q[i]] -= T * b.grad[i];
-    if (!with_stiffness) return;
-    b.K.noalias() += v.stiffness_N_mm * b.grad * b.grad.transpose();
-    for (Eigen::Index j = 0; j < k; ++j)
-        for (Eigen::Index i = 0; i < k; ++i) out.K(q[i], q[j]) += b.K(i, j);
+    if (with_stiffness) b.K.noalias() += v.stiffness_N_mm * b.grad * b.grad.transpose();
+    scatter(w, T, b.grad, b.K, out, with_stiffness);
 }
 
-void MultibodyForces::scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const {
+template <class Grad, class Stiffness>
+void MultibodyForces::scatter(const ElementWork& w, double tension_N, const Grad& grad, const Stiffness& K,
+                              MultibodyLoads& out, bool with_stiffness) const {
+    const Eigen::Index k = grad.size();
+    constexpr int N = Stiffness::RowsAtCompileTime;
+    if constexpr (N != Eigen::Dynamic) {
+        // Fixed-size blocks for a fixed-size K: unrolled.
+        if (w.first >= 0) {
+            out.Q.template segment<N>(w.first) -= tension_N * grad;
+            if (with_stiffness) out.K.template block<N, N>(w.first, w.first) += K;
+            return;
+        }
+    }
     const std::vector<int>& q = w.coordinates;
-    const std::size_t k = q.size();
-    for (std::size_t a = 0; a < k; ++a) out.Q[q[a]] -= tension_N * w.grad[static_cast<Eigen::Index>(a)];
+    for (Eigen::Index i = 0; i < k; ++i) out.Q[q[i]] -= tension_N * grad[i];
     if (!with_stiffness) return;
-    for (std::size_t b = 0; b < k; ++b)
-        for (std::size_t a = 0; a < k; ++a)
-            out.K(q[a], q[b]) += w.K(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+    for (Eigen::Index j = 0; j < k; ++j)
+        for (Eigen::Index i = 0; i < k; ++i) out.K(q[i], q[j]) += K(i, j);
 }
 
 void MultibodyForces::addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c,
@@ -317,7 +342,7 @@ void MultibodyForces::addSpherePlane(const MultibodyElement& e, ElementWork& w, 
         kinematics_.addCurvature(c, on_plane.body, Jp, -T * normal, w.columns[1], w.K);
         kinematics_.addCurvature(c, on_plane.body, w.Jn, T * d, w.columns[1], w.K);
     }
-    scatter(w, T, out, with_stiffness);
+    scatter(w, T, w.grad, w.K, out, with_stiffness);
 }
 
 }  // namespace ankle

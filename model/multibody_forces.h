@@ -90,12 +90,13 @@ public:
     }
 
 private:
-    // A path's workspaces over its k coordinates, fixed-size for a few.
-    template <int N>
+    // A path's workspaces over its k coordinates, fixed-size for a few; its points' motions
+    // in Dim = 3 coordinates, or in the plane's 2 in a planar model (tree_kinematics.h).
+    template <int Dim, int N>
     struct PathWork {
-        explicit PathWork(Eigen::Index k = 0) : prev(3, k), cur(3, k), D(3, k), grad(k), K(k, k) {}
-        Eigen::Matrix<double, 3, N> prev, cur, D;  // ∂x/∂q at the last point and this one, their difference
-        Eigen::Matrix<double, N, 1> grad;          // ∂m/∂q
+        explicit PathWork(Eigen::Index k = 0) : prev(Dim, k), cur(Dim, k), D(Dim, k), grad(k), K(k, k) {}
+        Eigen::Matrix<double, Dim, N> prev, cur, D;  // ∂x/∂q at the last point and this one, their difference
+        Eigen::Matrix<double, N, 1> grad;            // ∂m/∂q
         Eigen::Matrix<double, N, N> K;
     };
     // An element's share of the coordinates: those that move any of its points (the union
@@ -103,25 +104,32 @@ private:
     // workspaces its derivatives are assembled in (over those coordinates alone, then
     // added into Q and K), sized once.
     struct ElementWork {
-        std::vector<int> coordinates;
+        std::vector<int> coordinates;           // ascending
+        int first = -1;                         // the first where they are consecutive
         std::vector<std::vector<int>> columns;  // per point: path(body)[k]'s index in coordinates
         std::vector<Matrix3X> J;                // per point: ∂x/∂q
         Matrix3X Jn, D;
         Eigen::VectorXd grad;  // ∂m/∂q
         Eigen::MatrixXd K;
-        PathWork<Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
+        PathWork<3, Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
     };
     ElementWork workFor(const MultibodyElement& e) const;
     // `unit`: the law's value to take in place of the element's own (measureDerivatives()).
     void addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
                  bool with_stiffness, const LawValue* unit = nullptr) const;
-    template <class Work>
+    // The path's derivatives in Dim coordinates (2 in a planar model), in a workspace of its size.
+    template <int Dim>
+    void assembleSized(const MultibodyElement& e, ElementWork& w, const Configuration& c, const LawValue& v,
+                       MultibodyLoads& out, bool with_stiffness) const;
+    template <int Dim, class Work>
     void assemblePath(const MultibodyElement& e, const ElementWork& w, const Configuration& c, const LawValue& v,
                       Work&& b, MultibodyLoads& out, bool with_stiffness) const;
     void addSpherePlane(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
                         bool with_stiffness, const LawValue* unit = nullptr) const;
-    // Q −= T ∂m/∂q and K += the element's K, from its coordinates to all.
-    void scatter(const ElementWork& w, double tension_N, MultibodyLoads& out, bool with_stiffness) const;
+    // Q −= T ∂m/∂q and K += the element's K (grad and K over its coordinates), into all.
+    template <class Grad, class Stiffness>
+    void scatter(const ElementWork& w, double tension_N, const Grad& grad, const Stiffness& K, MultibodyLoads& out,
+                 bool with_stiffness) const;
     // A moment [N·mm] on the loaded body, constant in the fixed frame.
     void addMoment(const Eigen::Vector3d& M, const Configuration& c, MultibodyLoads& out, bool with_stiffness) const;
     // A force [N] at a point of a body, constant in the fixed frame.
@@ -130,6 +138,7 @@ private:
 
     const TreeKinematics& kinematics_;
     std::vector<MultibodyElement> elements_;  // ligaments first, then contacts
+    bool planar_ = false;                     // every point and motion in the x–y plane (description/joint_types.h)
     int ligament_count_ = 0;
     int loaded_body_ = 0;
     bool force_sweep_ = false;
@@ -139,6 +148,7 @@ private:
     Eigen::Vector3d constant_force_N_;
     mutable std::vector<ElementWork> work_;  // per element
     mutable Matrix3X J_load_;                // 3 × n
+    // A path's points, its segments' directions and lengths.
     mutable std::vector<Eigen::Vector3d> xs_, us_;
     mutable std::vector<double> ls_;
 };
