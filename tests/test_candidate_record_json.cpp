@@ -45,7 +45,7 @@ void expectSameStats(const SolverStats& a, const SolverStats& b) {
 
 // What a full record keeps of a variant: all of it.
 void expectSameVariant(const VariantResult& back, const VariantResult& v) {
-    EXPECT_EQ(back.curve.dtheta_deg, v.curve.dtheta_deg);
+    EXPECT_EQ(back.curve.response, v.curve.response);
     EXPECT_EQ(back.slack_mm, v.slack_mm);
     EXPECT_EQ(back.rest, v.rest);
     EXPECT_EQ(back.zone.lo, v.zone.lo);
@@ -61,7 +61,7 @@ void expectSameVariant(const VariantResult& back, const VariantResult& v) {
 // What a compact record keeps of an approach's variant: its error, its zone where it is
 // wide, and the slack lengths its kind solves for.
 void expectCompactApproach(const VariantResult& back, const VariantResult& v, bool solves_slack) {
-    EXPECT_TRUE(back.curve.dtheta_deg.empty());
+    EXPECT_TRUE(back.curve.response.empty());
     EXPECT_TRUE(back.rest.empty());
     EXPECT_EQ(back.slack_mm, solves_slack ? v.slack_mm : std::vector<double>{});
     EXPECT_EQ(back.zone.wide(), v.zone.wide());
@@ -98,7 +98,7 @@ void expectReadsBack(const RecordLayout& layout, const CandidateRecord& r) {
         ASSERT_EQ(back.variants.size(), r.variants.size());
         EXPECT_EQ(back.errors(), r.errors());
         const VariantResult& ref = back.reference();
-        EXPECT_EQ(ref.curve.dtheta_deg, r.reference().curve.dtheta_deg);
+        EXPECT_EQ(ref.curve.response, r.reference().curve.response);
         EXPECT_EQ(ref.slack_mm, r.reference().slack_mm);
         EXPECT_EQ(ref.rest, r.reference().rest);
         EXPECT_EQ(ref.solved, r.reference().solved);

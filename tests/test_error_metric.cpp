@@ -21,8 +21,8 @@ TEST(ErrorMetric, MeanAbsoluteDifferencePerLoadStep) {
 TEST(ErrorMetric, ShiftedCurveGivesTheShift) {
     Curve reference, shifted;
     for (int k = 0; k < 51; ++k) {
-        reference.dtheta_deg.push_back(std::sin(0.1 * k) * 20);
-        shifted.dtheta_deg.push_back(reference.dtheta_deg.back() + 1.25);
+        reference.response.push_back(std::sin(0.1 * k) * 20);
+        shifted.response.push_back(reference.response.back() + 1.25);
     }
     EXPECT_NEAR(meanAbsoluteDifference(shifted, reference), 1.25, 1e-12);
 }
@@ -47,8 +47,8 @@ TEST(ErrorMetric, RangeOverTheZonesIsTheExtremesOfEveryRestChoice) {
             Curve ap = approach, re = reference;
             for (size_t k = 0; k < moments.size(); ++k) {
                 if (moments[k] == 0) continue;  // the step at zero load is the rest: Δθ = 0
-                ap.dtheta_deg[k] += a.rest - a_rest;
-                re.dtheta_deg[k] += r.rest - r_rest;
+                ap.response[k] += a.rest - a_rest;
+                re.response[k] += r.rest - r_rest;
             }
             const double e = meanAbsoluteDifference(ap, re);
             lo = std::min(lo, e);

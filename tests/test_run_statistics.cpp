@@ -28,9 +28,9 @@ TEST(RunStatistics, PairsSharesAndTests) {
         d.push_back(e[0][i] - e[1][i]);
         sum += d.back();
     }
-    EXPECT_NEAR(xy.mean_diff_deg, sum / 10, 1e-12);
-    EXPECT_LT(xy.ci95_hi_deg, 0);  // every resample's mean difference is negative but for a few
-    EXPECT_LT(xy.ci95_lo_deg, xy.mean_diff_deg);
+    EXPECT_NEAR(xy.mean_diff, sum / 10, 1e-12);
+    EXPECT_LT(xy.ci95_hi, 0);  // every resample's mean difference is negative but for a few
+    EXPECT_LT(xy.ci95_lo, xy.mean_diff);
     EXPECT_DOUBLE_EQ(xy.wilcoxon_p, stats::wilcoxonSignedRank(d).p);
     EXPECT_DOUBLE_EQ(xy.a_better_share, 0.9);
     EXPECT_DOUBLE_EQ(xy.b_better_share, 0.1);
@@ -49,8 +49,8 @@ TEST(RunStatistics, PairsSharesAndTests) {
     double total = 0;
     for (const ApproachError& a : s.approaches) {
         total += a.best_share;
-        EXPECT_LE(a.ci95_lo_deg, a.avg_deg);
-        EXPECT_GE(a.ci95_hi_deg, a.avg_deg);
+        EXPECT_LE(a.ci95_lo, a.avg);
+        EXPECT_GE(a.ci95_hi, a.avg);
     }
     EXPECT_NEAR(total, 1.0, 1e-12);
     EXPECT_NEAR(s.approaches[1].best_share, 0.1, 1e-12);  // y is closest only on model 3
@@ -59,11 +59,11 @@ TEST(RunStatistics, PairsSharesAndTests) {
 TEST(RunStatistics, SameSeedSameBytesAndNoCandidates) {
     const std::vector<std::vector<double>> e = {{1, 2, 3, 4}, {2, 2, 5, 1}};
     const RunStatistics a = pairedStatistics({"p", "q"}, e, 9, 1000), b = pairedStatistics({"p", "q"}, e, 9, 1000);
-    EXPECT_EQ(a.comparisons[0].ci95_lo_deg, b.comparisons[0].ci95_lo_deg);
-    EXPECT_EQ(a.approaches[1].ci95_hi_deg, b.approaches[1].ci95_hi_deg);
+    EXPECT_EQ(a.comparisons[0].ci95_lo, b.comparisons[0].ci95_lo);
+    EXPECT_EQ(a.approaches[1].ci95_hi, b.approaches[1].ci95_hi);
     const RunStatistics none = pairedStatistics({"p", "q"}, {{}, {}}, 9, 1000);
-    EXPECT_TRUE(std::isnan(none.comparisons[0].mean_diff_deg));
-    EXPECT_TRUE(std::isnan(none.approaches[0].avg_deg));
+    EXPECT_TRUE(std::isnan(none.comparisons[0].mean_diff));
+    EXPECT_TRUE(std::isnan(none.approaches[0].avg));
     // One approach: nothing to compare.
     EXPECT_TRUE(pairedStatistics({"p"}, {{1, 2}}, 9, 100).comparisons.empty());
 }

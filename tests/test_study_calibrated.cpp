@@ -74,7 +74,7 @@ TEST(CalibratedApproachInTheStudy, FurtherStartsReachTheOptimumTheFirstStartMiss
     EXPECT_TRUE(fit.fitted);
     EXPECT_TRUE(fit.optimum);
     EXPECT_GE(fit.starts, 2);  // the first start alone does not reach it
-    EXPECT_LE(fit.rms_deg, kCalibratedOptimum_deg);
+    EXPECT_LE(fit.rms, kCalibratedOptimum_deg);
     const std::vector<double>& truth = r.reference().slack_mm;
     for (size_t i = 0; i < truth.size(); ++i) EXPECT_NEAR(r.approach(k).slack_mm[i], truth[i], 1e-3) << i;
 }
@@ -93,7 +93,7 @@ TEST(CalibratedApproachInTheStudy, TheRecordSaysHowTheFitEnded) {
         for (size_t a = 0; a + 1 < back.variants.size(); ++a) EXPECT_FALSE(back.variants[a].fit.fitted);
         const CalibratedFitOutcome& f = back.variants.back().fit;
         EXPECT_TRUE(f.fitted);
-        EXPECT_EQ(f.rms_deg, 0.25);
+        EXPECT_EQ(f.rms, 0.25);
         EXPECT_EQ(f.starts, 11);
         EXPECT_FALSE(f.optimum);
     }

@@ -36,7 +36,7 @@ Curve response(double scale, double plantar_ratio, const Load& load) {
     for (int k = 0; k < load.steps; ++k) {
         const double M = load.momentAt(k);
         const double d = scale * std::log1p(3 * std::fabs(M));
-        c.dtheta_deg.push_back(M >= 0 ? d : -plantar_ratio * d);
+        c.response.push_back(M >= 0 ? d : -plantar_ratio * d);
     }
     return c;
 }
@@ -133,7 +133,7 @@ Synthetic synthetic() {
                 rs.prestrain.push_back(
                     {ligaments[i], 0.11 * (i + 1) + 0.003 + run, 1.2 * (i + 1) + 0.031 + run, i == 1 ? 0.25 : 0});
             for (std::size_t a = 0; a < approaches.size(); ++a)
-                rs.error_deg.push_back({approaches[a], 1.004 + 0.25 * a + run, 2.346 + 0.5 * a + run});
+                rs.errors.push_back({approaches[a], 1.004 + 0.25 * a + run, 2.346 + 0.5 * a + run});
         }
         if (run == 0) rs.rejections = {{"no convergence (2% shortening)", 1}};
         if (run == 2) rs.rejections = {{"invalid geometry (geometry)", 1}};

@@ -96,7 +96,7 @@ TEST(RestStrainApproachInTheStudy, ARestThatNoContactForceHoldsRejectsTheCandida
     // The failed approach is recorded with the slack lengths the solve stopped at.
     ASSERT_EQ(r.approachCount(), 3u);
     EXPECT_EQ(r.approach(2).slack_mm.size(), 6u);
-    EXPECT_TRUE(r.approach(2).curve.dtheta_deg.empty());
+    EXPECT_TRUE(r.approach(2).curve.response.empty());
     EXPECT_FALSE(r.approach(2).solved);
 }
 
@@ -181,20 +181,20 @@ TEST(BaseModelResponse, RestStrainsOfTheBaseModelAreSolved) {
         l.slack_value = 0.02;
     }
     const Curve base = baseModelResponse(s);
-    ASSERT_EQ(base.dtheta_deg.size(), static_cast<size_t>(s.base.load.steps));
+    ASSERT_EQ(base.response.size(), static_cast<size_t>(s.base.load.steps));
     // The same as the model with the solved slack lengths, from the solved rest.
     AnkleSystem system(s.base);
     const RestStrainSolution rs = solveRestStrains(system, s.base);
     ASSERT_TRUE(rs.solved);
     const Curve solved = solveVariant(system, s.base, rs.rest).curve;
-    EXPECT_EQ(base.dtheta_deg, solved.dtheta_deg);
+    EXPECT_EQ(base.response, solved.response);
     // And not the curve of the start value, l_ref / 1.02, which is what was used before.
     AnkleSystem start(s.base);
     const Curve unsolved = solveVariant(start, s.base).curve;
-    ASSERT_EQ(unsolved.dtheta_deg.size(), base.dtheta_deg.size());
+    ASSERT_EQ(unsolved.response.size(), base.response.size());
     double differ = 0;
-    for (size_t k = 0; k < base.dtheta_deg.size(); ++k)
-        differ = std::max(differ, std::abs(unsolved.dtheta_deg[k] - base.dtheta_deg[k]));
+    for (size_t k = 0; k < base.response.size(); ++k)
+        differ = std::max(differ, std::abs(unsolved.response[k] - base.response[k]));
     EXPECT_GT(differ, 1e-3);
 }
 

@@ -324,14 +324,14 @@ TEST(StudyRecords, ReadBackExactly) {
         const CandidateRecord back = recordFromJsonLine(study, line);
         EXPECT_EQ(recordJsonLine(study, back), line);
         EXPECT_EQ(back.reference().slack_mm, r.reference().slack_mm);
-        EXPECT_EQ(back.reference().curve.dtheta_deg, r.reference().curve.dtheta_deg);
+        EXPECT_EQ(back.reference().curve.response, r.reference().curve.response);
         EXPECT_EQ(back.errors(), r.errors());
         EXPECT_EQ(back.model.contacts[1].first.centre_mm, r.model.contacts[1].first.centre_mm);
         EXPECT_EQ(back.model.ligaments[2].parameters.at("B"), r.model.ligaments[2].parameters.at("B"));
         if (r.accepted) {
             EXPECT_EQ(r.approachCount(), 5u);
             EXPECT_EQ(r.errors().size(), 5u);
-            EXPECT_EQ(r.reference().curve.dtheta_deg.size(), 51u);
+            EXPECT_EQ(r.reference().curve.response.size(), 51u);
         }
     }
 }
@@ -356,7 +356,7 @@ TEST(StudyRecords, CompactAndFullRecordsReadBackExactly) {
                 EXPECT_EQ(back.rest_length_mm, r.rest_length_mm);
                 EXPECT_EQ(back.prestrain, r.prestrain);
                 EXPECT_EQ(back.reference().rest, r.reference().rest);
-                EXPECT_EQ(back.reference().curve.dtheta_deg, r.reference().curve.dtheta_deg);
+                EXPECT_EQ(back.reference().curve.response, r.reference().curve.response);
                 EXPECT_EQ(back.reference().solved, r.reference().solved);
                 EXPECT_EQ(back.errors(), r.errors());
                 EXPECT_EQ(back.reference().zone.wide(), r.reference().zone.wide());
@@ -378,7 +378,7 @@ TEST(StudyRecords, CompactAndFullRecordsReadBackExactly) {
                 }
                 if (detail == RecordDetail::Full) {
                     for (size_t k = 0; k < r.approachCount(); ++k) {
-                        EXPECT_EQ(back.approach(k).curve.dtheta_deg, r.approach(k).curve.dtheta_deg);
+                        EXPECT_EQ(back.approach(k).curve.response, r.approach(k).curve.response);
                         EXPECT_EQ(back.approach(k).slack_mm, r.approach(k).slack_mm);
                         EXPECT_EQ(back.approach(k).rest, r.approach(k).rest);
                         EXPECT_EQ(back.approach(k).stats.iterations, r.approach(k).stats.iterations);

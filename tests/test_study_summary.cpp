@@ -77,10 +77,10 @@ TEST(StudySummary, StatisticsFollowTheirDefinitions) {
     EXPECT_DOUBLE_EQ(x.prestrain[0].slack_share, 0.5);
     EXPECT_DOUBLE_EQ(x.prestrain[1].mean_pct, 1.0);
     EXPECT_DOUBLE_EQ(x.prestrain[1].slack_share, 0.0);
-    ASSERT_EQ(x.error_deg.size(), approachNames(study).size());
-    for (size_t k = 0; k < x.error_deg.size(); ++k) {
-        EXPECT_DOUBLE_EQ(x.error_deg[k].avg_deg, 2.0 * (k + 1));  // mean of 1(k+1) and 3(k+1)
-        EXPECT_DOUBLE_EQ(x.error_deg[k].max_deg, 3.0 * (k + 1));
+    ASSERT_EQ(x.errors.size(), approachNames(study).size());
+    for (size_t k = 0; k < x.errors.size(); ++k) {
+        EXPECT_DOUBLE_EQ(x.errors[k].avg, 2.0 * (k + 1));  // mean of 1(k+1) and 3(k+1)
+        EXPECT_DOUBLE_EQ(x.errors[k].max, 3.0 * (k + 1));
     }
     EXPECT_EQ(x.rejections, (std::vector<std::pair<std::string, int>>{{"unstable (reference)", 1}}));
     EXPECT_EQ(s.runs[1].rejections, (std::vector<std::pair<std::string, int>>{{"no_convergence (2% shortening)", 2}}));
@@ -99,7 +99,7 @@ TEST(StudySummary, ARunWithNothingAcceptedHasNoAverages) {
     const StudySummary s = summarize(study, {rejected(0, 0, "unstable", "reference")});
     EXPECT_EQ(s.runs[0].accepted, 0);
     EXPECT_TRUE(std::isnan(s.runs[0].prestrain[0].mean_pct));
-    EXPECT_TRUE(std::isnan(s.runs[0].error_deg[0].avg_deg));
+    EXPECT_TRUE(std::isnan(s.runs[0].errors[0].avg));
     EXPECT_EQ(s.runs[1].candidates, 0);
     // NaN is written as null, so the file is valid JSON.
     const JsonDocument doc = parseJson(summaryJson(study, s));

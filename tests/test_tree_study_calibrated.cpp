@@ -47,7 +47,7 @@ TEST(TreeStudyCalibrated, EachCandidatesSlackLengthsFitItsOwnResponse) {
         if (!fitted.fit.optimum) continue;
         // At the optimum the fit reproduces the reference's response.
         ++optimal;
-        EXPECT_LE(fitted.fit.rms_deg, 1e-6) << "candidate " << i;
+        EXPECT_LE(fitted.fit.rms, 1e-6) << "candidate " << i;
         EXPECT_LE(fitted.error, 1e-6) << "candidate " << i;
     }
     EXPECT_GT(accepted, 0) << "no candidate solved: the test would check nothing";

@@ -57,9 +57,8 @@ std::string runPanel(FigureWriter& w, const RunRow& row, int r, const std::vecto
         const ApproachError* e = findError(row, approaches[k]);
         const int pa = paper::approachIndex(approaches[k]);
         const bool has_paper = row.paper >= 0 && pa >= 0;
-        marks << k + 1 << ' ' << num(e ? e->avg_deg : NAN) << ' '
-              << num(has_paper ? paper::kErrorAvg[row.paper][pa] : NAN) << ' '
-              << num(has_paper ? paper::kErrorMax[row.paper][pa] : NAN) << '\n';
+        marks << k + 1 << ' ' << num(e ? e->avg : NAN) << ' ' << num(has_paper ? paper::kErrorAvg[row.paper][pa] : NAN)
+              << ' ' << num(has_paper ? paper::kErrorMax[row.paper][pa] : NAN) << '\n';
     }
     const std::string box_file = gnuplotQuote(w.data(boxes.str().empty() ? "0 NaN NaN NaN NaN NaN\n" : boxes.str()));
     const std::string dot_file = gnuplotQuote(w.data(dots.str().empty() ? "0 NaN\n" : dots.str()));

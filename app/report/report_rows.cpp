@@ -59,8 +59,8 @@ std::vector<GeoGroup> geoGroups(const std::vector<RunRow>& rows) {
 std::vector<std::string> approachList(const StudyDescription& study, const StudySummary& summary) {
     std::vector<std::string> names;
     for (const RunSummary& r : summary.runs) {
-        if (r.error_deg.empty()) continue;
-        for (const ApproachError& e : r.error_deg) names.push_back(e.approach);
+        if (r.errors.empty()) continue;
+        for (const ApproachError& e : r.errors) names.push_back(e.approach);
         return names;
     }
     return approachNames(study);
@@ -92,7 +92,7 @@ const LigamentPrestrain* findPrestrain(const RunRow& row, const std::string& lig
 
 const ApproachError* findError(const RunRow& row, const std::string& approach) {
     if (!row.summary) return nullptr;
-    for (const ApproachError& e : row.summary->error_deg)
+    for (const ApproachError& e : row.summary->errors)
         if (e.approach == approach) return &e;
     return nullptr;
 }

@@ -161,7 +161,7 @@ std::string errorTable(const StudyDescription& study, const StudySummary& summar
                 std::string v = kDash;
                 if (which < 2) {
                     const ApproachError* e = r.accepted > 0 ? findError(r, a) : nullptr;
-                    if (e) v = fixed(which == 0 ? e->avg_deg : e->max_deg, 2);
+                    if (e) v = fixed(which == 0 ? e->avg : e->max, 2);
                 } else if (which >= 4) {
                     const ApproachError* e = r.accepted > 0 ? findError(r, a) : nullptr;
                     if (e) v = which == 4 ? meanIntervalCell(*e) : bestShareCell(*e);
@@ -204,8 +204,8 @@ std::string neutralZoneTable(const StudyDescription& study, const StudySummary& 
                 md << " " << kDash << " |";
                 continue;
             }
-            md << " " << e->zones << "; " << fixed(e->avg_lo_deg, 2) << "–" << fixed(e->avg_hi_deg, 2) << "; "
-               << fixed(e->max_lo_deg, 2) << "–" << fixed(e->max_hi_deg, 2) << " |";
+            md << " " << e->zones << "; " << fixed(e->avg_lo, 2) << "–" << fixed(e->avg_hi, 2) << "; "
+               << fixed(e->max_lo, 2) << "–" << fixed(e->max_hi, 2) << " |";
         }
         md << "\n";
     }
@@ -222,14 +222,13 @@ std::string paperFindings(const StudyDescription& study, const StudySummary& sum
         if (r.accepted <= 0) continue;
         const ApproachError *best = nullptr, *worst = nullptr;
         for (const std::string& a : approaches)
-            if (const ApproachError* e = findError(r, a); e && std::isfinite(e->avg_deg)) {
-                if (!best || e->avg_deg < best->avg_deg) best = e;
-                if (!worst || e->avg_deg > worst->avg_deg) worst = e;
+            if (const ApproachError* e = findError(r, a); e && std::isfinite(e->avg)) {
+                if (!best || e->avg < best->avg) best = e;
+                if (!worst || e->avg > worst->avg) worst = e;
             }
         if (!best) continue;
-        findings << "- run " << r.id << ": closest on average *" << best->approach << "* ("
-                 << r.withUnit(best->avg_deg, 2) << "), farthest *" << worst->approach << "* ("
-                 << r.withUnit(worst->avg_deg, 2) << ")";
+        findings << "- run " << r.id << ": closest on average *" << best->approach << "* (" << r.withUnit(best->avg, 2)
+                 << "), farthest *" << worst->approach << "* (" << r.withUnit(worst->avg, 2) << ")";
         if (r.paper >= 0) {
             int pb = 0, pw = 0;
             for (int k = 1; k < paper::kApproaches; ++k) {

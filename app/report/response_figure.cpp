@@ -36,17 +36,17 @@ Panel panelOf(int run, const std::vector<const CandidateRecord*>& sorted, const 
     std::vector<const std::vector<double>*> curves;
     std::size_t steps = 0;
     for (const CandidateRecord* rec : acceptedOf(sorted, {run}))
-        if (!rec->reference().curve.dtheta_deg.empty()) {
+        if (!rec->reference().curve.response.empty()) {
             p.models.push_back(rec);
-            curves.push_back(&rec->reference().curve.dtheta_deg);
-            steps = std::max(steps, rec->reference().curve.dtheta_deg.size());
+            curves.push_back(&rec->reference().curve.response);
+            steps = std::max(steps, rec->reference().curve.response.size());
         }
     p.bands = curveBands(curves, steps);
     p.x = momentsFor(study.base.load, summary, steps);
     for (std::size_t i = 0; i < steps; ++i)
         range.extend(p.x[i], p.bands.at[i][0]), range.extend(p.x[i], p.bands.at[i][4]);
     for (std::size_t j : evenSample(p.models.size(), kDrawnSample)) {
-        const std::vector<double>& y = p.models[j]->reference().curve.dtheta_deg;
+        const std::vector<double>& y = p.models[j]->reference().curve.response;
         for (std::size_t i = 0; i < y.size(); ++i) range.extend(p.x[i], y[i]);
     }
     return p;
@@ -62,7 +62,7 @@ std::vector<std::string> modelClauses(FigureWriter& w, const Panel& p, const std
     }
     const std::vector<std::size_t> drawn = evenSample(p.models.size(), kDrawnSample);
     for (std::size_t j : drawn) {
-        const std::vector<double>& y = p.models[j]->reference().curve.dtheta_deg;
+        const std::vector<double>& y = p.models[j]->reference().curve.response;
         for (std::size_t i = 0; i < y.size(); ++i) sample << num(p.x[i]) << ' ' << num(y[i]) << '\n';
         sample << '\n';
     }
@@ -97,7 +97,7 @@ std::string responseScript(FigureWriter& w, const std::string& title, int panels
                            const std::vector<RunRow>& rows, const std::vector<const CandidateRecord*>& sorted,
                            const StudyDescription& study, const StudySummary& summary) {
     Range range;
-    const std::vector<double>& base = summary.base_response.dtheta_deg;
+    const std::vector<double>& base = summary.base_response.response;
     const std::vector<double> base_x = momentsFor(study.base.load, summary, base.size());
     for (std::size_t i = 0; i < base.size(); ++i) range.extend(base_x[i], base[i]);
     std::vector<Panel> per_run;
@@ -151,7 +151,7 @@ FigurePlan responseFigure(const GeoGroup& group, const std::vector<RunRow>& rows
                    "thin lines are an evenly spread sample of at most " +
                    std::to_string(kDrawnSample) + " models, and the base model's response is in black.";
     plan.caption += sampledNote(rows, sorted);
-    if (summary.base_response.dtheta_deg.empty()) plan.caption += " The base model's response was not available.";
+    if (summary.base_response.response.empty()) plan.caption += " The base model's response was not available.";
     const int panels = std::max<int>(1, static_cast<int>(group.runs.size()));
     plan.width = 100 + 620 * panels;
     plan.height = 640;

@@ -13,7 +13,7 @@ namespace {
 std::vector<std::string> namesOf(const RunRow& r) {
     std::vector<std::string> out;
     if (r.summary)
-        for (const ApproachError& e : r.summary->error_deg) out.push_back(e.approach);
+        for (const ApproachError& e : r.summary->errors) out.push_back(e.approach);
     return out;
 }
 
@@ -62,10 +62,10 @@ FigurePlan meanIntervalFigure(const std::vector<RunRow>& rows) {
             std::ostringstream d;
             for (std::size_t r = 0; r < rows.size(); ++r) {
                 const ApproachError* e = findError(rows[r], names[k]);
-                if (!e || !std::isfinite(e->avg_deg)) continue;
+                if (!e || !std::isfinite(e->avg)) continue;
                 ++points;
-                d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg_deg) << ' ' << num(e->ci95_lo_deg) << ' '
-                  << num(e->ci95_hi_deg) << '\n';
+                d << num(r + 1 - 0.4 + width * (k + 0.5)) << ' ' << num(e->avg) << ' ' << num(e->ci95_lo) << ' '
+                  << num(e->ci95_hi) << '\n';
             }
             files.push_back(w.data(d.str()));
         }

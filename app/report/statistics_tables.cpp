@@ -12,7 +12,7 @@
 namespace ankle::report {
 namespace {
 
-bool excludesZero(const PairComparison& c) { return c.ci95_lo_deg > 0 || c.ci95_hi_deg < 0; }
+bool excludesZero(const PairComparison& c) { return c.ci95_lo > 0 || c.ci95_hi < 0; }
 bool significant(const PairComparison& c) { return std::isfinite(c.holm_p) && c.holm_p < kSignificance; }
 
 std::string pct(double share) { return std::isfinite(share) ? fixed(100 * share, 0) + " %" : std::string(kDash); }
@@ -26,9 +26,8 @@ struct Oriented {
 };
 
 Oriented orient(const PairComparison& c) {
-    if (c.mean_diff_deg <= 0)
-        return {c.a, c.b, -c.mean_diff_deg, -c.ci95_hi_deg, -c.ci95_lo_deg, c.a_better_share, c.b_better_share};
-    return {c.b, c.a, c.mean_diff_deg, c.ci95_lo_deg, c.ci95_hi_deg, c.b_better_share, c.a_better_share};
+    if (c.mean_diff <= 0) return {c.a, c.b, -c.mean_diff, -c.ci95_hi, -c.ci95_lo, c.a_better_share, c.b_better_share};
+    return {c.b, c.a, c.mean_diff, c.ci95_lo, c.ci95_hi, c.b_better_share, c.a_better_share};
 }
 
 // The error's unit, every run's.
@@ -71,9 +70,9 @@ Claim claimOf(const RunRow& r) {
         if (!((pa == 0 && pb == 1) || (pa == 1 && pb == 0))) continue;
         const bool sf_first = pa == 0;
         k.c = &c;
-        k.diff = sf_first ? c.mean_diff_deg : -c.mean_diff_deg;
-        k.lo = sf_first ? c.ci95_lo_deg : -c.ci95_hi_deg;
-        k.hi = sf_first ? c.ci95_hi_deg : -c.ci95_lo_deg;
+        k.diff = sf_first ? c.mean_diff : -c.mean_diff;
+        k.lo = sf_first ? c.ci95_lo : -c.ci95_hi;
+        k.hi = sf_first ? c.ci95_hi : -c.ci95_lo;
         k.share = sf_first ? c.a_better_share : c.b_better_share;
         if (!significant(c) && !excludesZero(c)) k.verdict = "not shown: no significant difference";
         else if (significant(c) && excludesZero(c))
@@ -83,7 +82,7 @@ Claim claimOf(const RunRow& r) {
     return k;
 }
 
-std::string withInterval(const ApproachError& e) { return fixed(e.avg_deg, 2) + " " + meanIntervalCell(e); }
+std::string withInterval(const ApproachError& e) { return fixed(e.avg, 2) + " " + meanIntervalCell(e); }
 
 }  // namespace
 
@@ -97,8 +96,8 @@ std::string pValue(double p) {
 }
 
 std::string meanIntervalCell(const ApproachError& e) {
-    if (!std::isfinite(e.ci95_lo_deg)) return kDash;
-    return "[" + fixed(e.ci95_lo_deg, 2) + ", " + fixed(e.ci95_hi_deg, 2) + "]";
+    if (!std::isfinite(e.ci95_lo)) return kDash;
+    return "[" + fixed(e.ci95_lo, 2) + ", " + fixed(e.ci95_hi, 2) + "]";
 }
 
 std::string bestShareCell(const ApproachError& e) { return pct(e.best_share); }
@@ -124,9 +123,8 @@ std::string comparisonTable(const std::vector<RunRow>& rows) {
         for (const PairComparison& c : r.summary->comparisons) {
             any = true;
             table << "| " << cell(r.id) << " | " << cell(c.a) << " | " << cell(c.b) << " | " << c.n << " | "
-                  << fixed(c.mean_diff_deg, 3) << " | " << interval(c.ci95_lo_deg, c.ci95_hi_deg) << " | "
-                  << pValue(c.wilcoxon_p) << " | " << pValue(c.holm_p) << " | " << pct(c.a_better_share) << " | "
-                  << cell(verdict(c)) << " |\n";
+                  << fixed(c.mean_diff, 3) << " | " << interval(c.ci95_lo, c.ci95_hi) << " | " << pValue(c.wilcoxon_p)
+                  << " | " << pValue(c.holm_p) << " | " << pct(c.a_better_share) << " | " << cell(verdict(c)) << " |\n";
         }
     }
     if (any) md << table.str() << "\n";
@@ -151,9 +149,9 @@ std::string statisticalFindings(const std::vector<RunRow>& rows) {
         any = true;
         // The lowest mean and the most often closest need not be the same approach.
         const ApproachError *lowest = nullptr, *most = nullptr;
-        for (const ApproachError& e : r.summary->error_deg) {
-            if (!std::isfinite(e.avg_deg)) continue;
-            if (!lowest || e.avg_deg < lowest->avg_deg) lowest = &e;
+        for (const ApproachError& e : r.summary->errors) {
+            if (!std::isfinite(e.avg)) continue;
+            if (!lowest || e.avg < lowest->avg) lowest = &e;
             if (!most || e.best_share > most->best_share) most = &e;
         }
         std::vector<std::string> closer, same, undecided;
@@ -165,7 +163,7 @@ std::string statisticalFindings(const std::vector<RunRow>& rows) {
             return v.empty() ? std::string(kDash) : numberList(v);
         };
         table << "| " << cell(r.id) << " | "
-              << (lowest ? cell(lowest->approach) + " (" + r.withUnit(lowest->avg_deg, 3) + ")" : std::string(kDash))
+              << (lowest ? cell(lowest->approach) + " (" + r.withUnit(lowest->avg, 3) + ")" : std::string(kDash))
               << " | "
               << (most ? cell(most->approach) + " (" + pct(most->best_share) + " of models)" : std::string(kDash))
               << " | " << cell(list(closer)) << " | " << cell(list(same)) << " | " << cell(list(undecided)) << " |\n";
@@ -194,10 +192,10 @@ std::string summarySection(const StudyDescription& study, const StudySummary& su
             md << kDash << " | " << kDash << " | " << kDash << " | " << kDash << " |\n";
             continue;
         }
-        const RunPrecision p = precisionOf({r.summary->error_deg, r.summary->comparisons},
+        const RunPrecision p = precisionOf({r.summary->errors, r.summary->comparisons},
                                            std::numeric_limits<double>::infinity(), r.accepted);
         const auto named = [&](const std::string& name) -> const ApproachError* {
-            for (const ApproachError& e : r.summary->error_deg)
+            for (const ApproachError& e : r.summary->errors)
                 if (e.approach == name) return &e;
             return nullptr;
         };

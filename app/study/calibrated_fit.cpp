@@ -18,8 +18,8 @@ CalibratedSlack fitCalibratedSlack(const CandidateRecord& rec, const std::vector
         start.ligaments[i].slack_value = base_slack_mm.at(i);
     }
     std::vector<CurvePoint> curve;
-    for (size_t k = 0; k < rec.reference().curve.dtheta_deg.size(); ++k)
-        curve.push_back({rec.model.load.sweepAt(static_cast<int>(k)), rec.reference().curve.dtheta_deg[k]});
+    for (size_t k = 0; k < rec.reference().curve.response.size(); ++k)
+        curve.push_back({rec.model.load.sweepAt(static_cast<int>(k)), rec.reference().curve.response[k]});
 
     GlobalFitSettings settings;
     // The curve is fitted exactly at the optimum, so a start that stalls short of it has

@@ -97,9 +97,9 @@ void writeReference(JsonWriter& w, const RecordLayout& layout, const CandidateRe
         w.null();
         return;
     }
-    w.beginObject().field("solved", !ref.curve.dtheta_deg.empty());
+    w.beginObject().field("solved", !ref.curve.response.empty());
     w.key(layout.curveKey());
-    writeNumbers(w, ref.curve.dtheta_deg);
+    writeNumbers(w, ref.curve.response);
     if (!ref.warnings.empty()) {
         w.key("warnings").beginArray();
         for (const std::string& s : ref.warnings) w.value(s);
@@ -123,7 +123,7 @@ void writeApproach(JsonWriter& w, const RecordLayout& layout, const VariantResul
     }
     if (full) {
         w.key(layout.curveKey());
-        writeNumbers(w, a.curve.dtheta_deg);
+        writeNumbers(w, a.curve.response);
         w.key("rest");
         writeRest(w, a.rest, layout.coordinates);
     }
@@ -138,7 +138,7 @@ void writeApproach(JsonWriter& w, const RecordLayout& layout, const VariantResul
     if (a.solved && !a.error_range.empty()) writeNumbers(w, a.error_range);
     else w.null();
     if (a.fit.fitted) {
-        w.key("fit").beginObject().field(layout.fitRmsKey(), a.fit.rms_deg).field("starts", a.fit.starts);
+        w.key("fit").beginObject().field(layout.fitRmsKey(), a.fit.rms).field("starts", a.fit.starts);
         w.field("optimum", a.fit.optimum).endObject();
     }
     if (full) {
@@ -234,7 +234,7 @@ VariantResult RecordReader::readApproach(const JsonValue& a, size_t k) const {
     // location and stats.
     VariantResult out;
     if (const JsonValue* slack = a.find("slack_mm")) slack->asNumbers(out.slack_mm);
-    if (const JsonValue* curve = a.find(layout_.curveKey())) curve->asNumbers(out.curve.dtheta_deg);
+    if (const JsonValue* curve = a.find(layout_.curveKey())) curve->asNumbers(out.curve.response);
     if (const JsonValue& e = a.at(layout_.errorKey()); !e.isNull()) {
         out.solved = true;
         out.error = e.asNumber();
@@ -277,8 +277,8 @@ CandidateRecord RecordReader::read(const JsonValue& v) const {
     v.at("rest_length_mm").asNumbers(r.rest_length_mm);
     v.at("prestrain").asNumbers(r.prestrain);
     if (const JsonValue& reference = v.at("reference"); !reference.isNull()) {
-        reference.at(layout_.curveKey()).asNumbers(ref.curve.dtheta_deg);
-        ref.solved = !ref.curve.dtheta_deg.empty();
+        reference.at(layout_.curveKey()).asNumbers(ref.curve.response);
+        ref.solved = !ref.curve.response.empty();
         if (const JsonValue* stats = reference.find("stats")) ref.stats = readStats(*stats);
         if (const JsonValue* warnings = reference.find("warnings"))
             for (const JsonValue& s : warnings->asArray()) ref.warnings.push_back(s.asString());

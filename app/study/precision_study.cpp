@@ -26,15 +26,15 @@ RunPrecision precisionOf(const RunStatistics& stats, double half_width, int cand
     const ApproachError *best = nullptr, *second = nullptr;
     bool finite = !stats.approaches.empty();
     for (const ApproachError& e : stats.approaches) {
-        if (!std::isfinite(e.ci95_lo_deg)) {
+        if (!std::isfinite(e.ci95_lo)) {
             finite = false;
             continue;
         }
-        p.worst_half_width = std::max(p.worst_half_width, (e.ci95_hi_deg - e.ci95_lo_deg) / 2);
-        if (!best || e.avg_deg < best->avg_deg) {
+        p.worst_half_width = std::max(p.worst_half_width, (e.ci95_hi - e.ci95_lo) / 2);
+        if (!best || e.avg < best->avg) {
             second = best;
             best = &e;
-        } else if (!second || e.avg_deg < second->avg_deg) {
+        } else if (!second || e.avg < second->avg) {
             second = &e;
         }
     }
@@ -43,7 +43,7 @@ RunPrecision precisionOf(const RunStatistics& stats, double half_width, int cand
     if (best && second)
         for (const PairComparison& c : stats.comparisons)
             if ((c.a == p.best && c.b == p.second) || (c.a == p.second && c.b == p.best))
-                p.separated = c.ci95_lo_deg > 0 || c.ci95_hi_deg < 0;
+                p.separated = c.ci95_lo > 0 || c.ci95_hi < 0;
     if (!second) p.separated = best != nullptr;  // a single approach: nothing to separate
     p.converged = finite && p.worst_half_width <= half_width && p.separated;
     return p;

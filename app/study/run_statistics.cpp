@@ -62,18 +62,18 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
         ApproachError e;
         e.approach = names[a];
         if (n == 0) {
-            e.avg_deg = e.max_deg = e.ci95_lo_deg = e.ci95_hi_deg = e.best_share = kNaN;
+            e.avg = e.max = e.ci95_lo = e.ci95_hi = e.best_share = kNaN;
         } else {
             double sum = 0, mx = errors[a][0];
             for (double x : errors[a]) {
                 sum += x;
                 mx = std::max(mx, x);
             }
-            e.avg_deg = sum / n;
-            e.max_deg = mx;
+            e.avg = sum / n;
+            e.max = mx;
             const stats::Interval ci = stats::percentileInterval(boot[a]);
-            e.ci95_lo_deg = ci.lo;
-            e.ci95_hi_deg = ci.hi;
+            e.ci95_lo = ci.lo;
+            e.ci95_hi = ci.hi;
             e.best_share = best[a] / n;
         }
         out.approaches.push_back(e);
@@ -86,8 +86,7 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
             c.b = names[b];
             c.n = static_cast<int>(n);
             if (n == 0) {
-                c.mean_diff_deg = c.ci95_lo_deg = c.ci95_hi_deg = c.wilcoxon_p = c.a_better_share = c.b_better_share =
-                    kNaN;
+                c.mean_diff = c.ci95_lo = c.ci95_hi = c.wilcoxon_p = c.a_better_share = c.b_better_share = kNaN;
             } else {
                 std::vector<double> d(n);
                 double sum = 0;
@@ -98,12 +97,12 @@ RunStatistics pairedStatistics(const std::vector<std::string>& names, const std:
                     a_better += errors[a][i] < errors[b][i];
                     b_better += errors[b][i] < errors[a][i];
                 }
-                c.mean_diff_deg = sum / n;
+                c.mean_diff = sum / n;
                 std::vector<double> diff(boot[a].size());
                 for (std::size_t r = 0; r < diff.size(); ++r) diff[r] = boot[a][r] - boot[b][r];
                 const stats::Interval ci = stats::percentileInterval(std::move(diff));
-                c.ci95_lo_deg = ci.lo;
-                c.ci95_hi_deg = ci.hi;
+                c.ci95_lo = ci.lo;
+                c.ci95_hi = ci.hi;
                 c.wilcoxon_p = stats::wilcoxonSignedRank(d).p;
                 c.a_better_share = static_cast<double>(a_better) / n;
                 c.b_better_share = static_cast<double>(b_better) / n;
@@ -126,7 +125,7 @@ void addPairedStatistics(const StudyDescription& study, StudySummary& summary) {
     auto work = [&] {
         for (std::size_t r; (r = next++) < n_runs;) {
             std::vector<std::string> names;
-            for (const ApproachError& e : summary.runs[r].error_deg) names.push_back(e.approach);
+            for (const ApproachError& e : summary.runs[r].errors) names.push_back(e.approach);
             done[r] = pairedStatistics(names, summary.runs[r].accepted_errors, bootstrapSeed(study.runs.at(r).seed));
         }
     };
@@ -139,14 +138,14 @@ void addPairedStatistics(const StudyDescription& study, StudySummary& summary) {
         RunSummary& s = summary.runs[r];
         const std::vector<std::string> names = [&] {
             std::vector<std::string> n;
-            for (const ApproachError& e : s.error_deg) n.push_back(e.approach);
+            for (const ApproachError& e : s.errors) n.push_back(e.approach);
             return n;
         }();
         const RunStatistics& st = done[r];
         for (std::size_t k = 0; k < names.size(); ++k) {
-            s.error_deg[k].ci95_lo_deg = st.approaches[k].ci95_lo_deg;
-            s.error_deg[k].ci95_hi_deg = st.approaches[k].ci95_hi_deg;
-            s.error_deg[k].best_share = st.approaches[k].best_share;
+            s.errors[k].ci95_lo = st.approaches[k].ci95_lo;
+            s.errors[k].ci95_hi = st.approaches[k].ci95_hi;
+            s.errors[k].best_share = st.approaches[k].best_share;
         }
         s.comparisons = st.comparisons;
     }

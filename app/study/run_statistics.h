@@ -41,7 +41,7 @@ std::uint64_t bootstrapSeed(std::uint64_t run_seed);
 std::vector<std::vector<double>> acceptedErrors(const std::vector<const CandidateRecord*>& sorted, int run,
                                                 std::size_t approaches);
 
-// Fills each run's error_deg intervals and best shares and its comparisons, from the run's
+// Fills each run's errors' intervals and best shares and its comparisons, from the run's
 // accepted_errors.
 void addPairedStatistics(const StudyDescription& study, StudySummary& summary);
 

@@ -37,9 +37,9 @@ std::vector<double> outputsOf(const CandidateRecord& rec, std::size_t outputs) {
     const std::vector<double> errors = rec.errors();
     const std::size_t k = errors.size();
     for (std::size_t i = 0; i < k && i < outputs; ++i) v[i] = errors[i];
-    if (const Curve& reference = rec.reference().curve; !reference.dtheta_deg.empty() && outputs >= k + 2) {
-        v[k] = reference.dtheta_deg.front();
-        v[k + 1] = reference.dtheta_deg.back();
+    if (const Curve& reference = rec.reference().curve; !reference.response.empty() && outputs >= k + 2) {
+        v[k] = reference.response.front();
+        v[k + 1] = reference.response.back();
     }
     return v;
 }

@@ -59,11 +59,11 @@ void writeComparisons(JsonWriter& w, const RunSummary& s, const std::string& uni
             .field("a", c.a)
             .field("b", c.b)
             .field("n", c.n)
-            .field("mean_diff_" + unit, c.mean_diff_deg)
+            .field("mean_diff_" + unit, c.mean_diff)
             .key("ci95_" + unit)
             .beginArray()
-            .value(c.ci95_lo_deg)
-            .value(c.ci95_hi_deg)
+            .value(c.ci95_lo)
+            .value(c.ci95_hi)
             .endArray()
             .field("wilcoxon_p", c.wilcoxon_p)
             .field("holm_p", c.holm_p)
@@ -77,13 +77,13 @@ void writeComparisons(JsonWriter& w, const RunSummary& s, const std::string& uni
 void writeZoneRanges(JsonWriter& w, const RunSummary& s, const std::string& unit) {
     w.key("neutral_zones").beginObject();
     w.field("reference", s.reference_zones);
-    for (const ApproachError& e : s.error_deg) w.field(e.approach, e.zones);
+    for (const ApproachError& e : s.errors) w.field(e.approach, e.zones);
     w.endObject();
     w.key("error_range_" + unit).beginObject();
-    for (const ApproachError& e : s.error_deg) {
+    for (const ApproachError& e : s.errors) {
         w.key(e.approach).beginObject();
-        w.key("avg").beginArray().value(e.avg_lo_deg).value(e.avg_hi_deg).endArray();
-        w.key("max").beginArray().value(e.max_lo_deg).value(e.max_hi_deg).endArray();
+        w.key("avg").beginArray().value(e.avg_lo).value(e.avg_hi).endArray();
+        w.key("max").beginArray().value(e.max_lo).value(e.max_hi).endArray();
         w.endObject();
     }
     w.endObject();
@@ -106,15 +106,15 @@ void writeRun(JsonWriter& w, const StudyRun& run, const RunSummary& s, const std
             .endObject();
     w.endObject();
     w.key("error_" + unit).beginObject();
-    for (const ApproachError& e : s.error_deg)
+    for (const ApproachError& e : s.errors)
         w.key(e.approach)
             .beginObject()
-            .field("avg", e.avg_deg)
-            .field("max", e.max_deg)
+            .field("avg", e.avg)
+            .field("max", e.max)
             .key("ci95")
             .beginArray()
-            .value(e.ci95_lo_deg)
-            .value(e.ci95_hi_deg)
+            .value(e.ci95_lo)
+            .value(e.ci95_hi)
             .endArray()
             .field("best_share", e.best_share)
             .endObject();
@@ -255,9 +255,9 @@ StudySummary SummaryAccumulator::finish() {
                                    r.prestrain_max[l],
                                    s.accepted > 0 ? static_cast<double>(r.slack[l]) / s.accepted : kNaN});
         for (std::size_t k = 0; k < approaches.size(); ++k)
-            s.error_deg.push_back({approaches[k], mean(r.error_sum[k], s.accepted), r.error_max[k],
-                                   mean(r.lo_sum[k], s.accepted), mean(r.hi_sum[k], s.accepted), r.lo_max[k],
-                                   r.hi_max[k], r.zones[k]});
+            s.errors.push_back({approaches[k], mean(r.error_sum[k], s.accepted), r.error_max[k],
+                                mean(r.lo_sum[k], s.accepted), mean(r.hi_sum[k], s.accepted), r.lo_max[k], r.hi_max[k],
+                                r.zones[k]});
         s.rejections.assign(r.rejections.begin(), r.rejections.end());
         out.candidates += s.candidates;
         out.accepted += s.accepted;
@@ -320,7 +320,7 @@ std::string summaryJson(const StudyDescription& study, const StudySummary& summa
     for (double m : summary.moments_Nm) w.value(m);
     w.endArray();
     w.key(response.column()).beginArray();
-    for (double d : summary.base_response.dtheta_deg) w.value(d);
+    for (double d : summary.base_response.response) w.value(d);
     w.endArray();
     w.endObject();
     w.endObject();

@@ -44,15 +44,17 @@ struct ZoneBounds {
 // A response curve: the sweep's response (sweepResponse(): Δθ [deg] for a moment sweep)
 // from the variant's own rest location at each load step.
 struct Curve {
-    std::vector<double> dtheta_deg;  // one per load step; empty if the variant failed
+    // One per load step, in the response's unit (deg or mm: ResponseQuantity); empty if the
+    // variant failed.
+    std::vector<double> response;
 };
 
-// How a calibrated approach's fit ended: its RMS residual over the reference curve [deg],
-// the local fits it tried, and whether it reached the noise-free optimum. `fitted` is
-// false for any other approach.
+// How a calibrated approach's fit ended: its RMS residual over the reference curve, the
+// local fits it tried, and whether it reached the noise-free optimum. `fitted` is false
+// for any other approach.
 struct CalibratedFitOutcome {
     bool fitted = false;
-    double rms_deg = 0;
+    double rms = 0;  // [the response's unit: deg or mm]
     int starts = 0;
     bool optimum = false;
 };
@@ -121,25 +123,26 @@ struct LigamentPrestrain {
 
 struct ApproachError {
     std::string approach;
-    double avg_deg = 0;  // mean over accepted candidates of the per-candidate error
-    double max_deg = 0;
+    // Every error here is in the response's unit: deg or mm.
+    double avg = 0;  // mean over accepted candidates of the per-candidate error
+    double max = 0;
     // How much of it the rest rule decides: the same statistics with every variant's rest
     // at the end of its neutral zone that makes the error smallest, and largest.
-    double avg_lo_deg = 0, avg_hi_deg = 0;
-    double max_lo_deg = 0, max_hi_deg = 0;
+    double avg_lo = 0, avg_hi = 0;
+    double max_lo = 0, max_hi = 0;
     int zones = 0;  // accepted candidates whose variant of this approach has a neutral zone
-    // Filled in by app/study/run_statistics.h: the bootstrap interval of avg_deg and the share
+    // Filled in by app/study/run_statistics.h: the bootstrap interval of avg and the share
     // of accepted candidates on which this approach is the closest of all (ties split evenly).
-    double ci95_lo_deg = 0, ci95_hi_deg = 0;
+    double ci95_lo = 0, ci95_hi = 0;
     double best_share = 0;
 };
 
 // One pair of approaches compared on the same accepted candidates (app/study/run_statistics.h).
 struct PairComparison {
     std::string a, b;
-    int n = 0;                 // accepted candidates
-    double mean_diff_deg = 0;  // mean of err_a − err_b
-    double ci95_lo_deg = 0, ci95_hi_deg = 0;
+    int n = 0;             // accepted candidates
+    double mean_diff = 0;  // mean of err_a − err_b [the response's unit: deg or mm]
+    double ci95_lo = 0, ci95_hi = 0;
     double wilcoxon_p = 0;      // two-sided signed-rank test of err_a − err_b
     double holm_p = 0;          // Holm-adjusted over the run's pairs
     double a_better_share = 0;  // share with err_a < err_b
@@ -152,8 +155,8 @@ struct RunSummary {
     int candidates = 0;  // finished candidates of this run
     int accepted = 0;
     std::vector<LigamentPrestrain> prestrain;
-    std::vector<ApproachError> error_deg;
-    std::vector<PairComparison> comparisons;              // every pair (a before b in error_deg's order)
+    std::vector<ApproachError> errors;                    // per approach [the response's unit: deg or mm]
+    std::vector<PairComparison> comparisons;              // every pair (a before b in errors' order)
     int reference_zones = 0;                              // accepted candidates whose reference rest has a neutral zone
     std::vector<std::pair<std::string, int>> rejections;  // "reason (variant)" → count
     int implausible = 0;  // accepted candidates whose reference fails a plausibility check

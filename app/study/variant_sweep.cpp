@@ -88,9 +88,9 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
         return out;
     out.solved = true;
     const double rest_theta_deg = jointAngles(out.rest_pose).flexion_deg;
-    out.curve.dtheta_deg.reserve(sweep.points.size());
+    out.curve.response.reserve(sweep.points.size());
     for (const SweepPoint& p : sweep.points)
-        out.curve.dtheta_deg.push_back(jointAngles(p.equilibrium.pose).flexion_deg - rest_theta_deg);
+        out.curve.response.push_back(jointAngles(p.equilibrium.pose).flexion_deg - rest_theta_deg);
     if (check_plausibility) {
         // The rest and the two ends of the sweep, where a monotone load takes every value
         // furthest: each point checked costs an evaluation of every element.
@@ -135,10 +135,10 @@ VariantOutcome solveTreeVariant(const ModelDescription& model, const std::option
         return out;
     out.solved = true;
     const double rest_response = system.response(c);
-    out.curve.dtheta_deg.reserve(sweep.points.size());
+    out.curve.response.reserve(sweep.points.size());
     for (const TreeSweepPoint& p : sweep.points) {
         system.configure(p.equilibrium.q, c);
-        out.curve.dtheta_deg.push_back(system.response(c) - rest_response);
+        out.curve.response.push_back(system.response(c) - rest_response);
     }
     return out;
 }
