@@ -35,7 +35,7 @@ struct CalibrateOptions {
 void printResult(const CalibrationResult& r, const CalibrationData& data) {
     std::printf("calibration: %s after %d Ipopt iterations (%d start%s, %d sweeps); RMS %.3e %s over %d points\n",
                 r.converged ? "converged" : "NOT converged", r.iterations, r.starts_tried,
-                r.starts_tried == 1 ? "" : "s", r.sweeps, r.rms_deg, data.unit.c_str(), r.observations);
+                r.starts_tried == 1 ? "" : "s", r.sweeps, r.rms, data.unit.c_str(), r.observations);
     std::printf("%-10s %-8s %14s %14s %12s %s\n", "ligament", "param", "start", "fitted", "std. error", "");
     for (const CalibratedParameter& p : r.parameters)
         std::printf("%-10s %-8s %14.6f %14.6f %12.3e %s%s\n", p.ligament.c_str(), p.name.c_str(), p.start, p.value,

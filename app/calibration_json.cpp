@@ -54,8 +54,8 @@ void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationRe
             if (o.curve != static_cast<int>(c)) continue;
             w.beginObject();
             w.field("column", columnOf(o.angle, data));
-            w.field(unitKey("value", data), o.value_deg);
-            w.field(unitKey("standard_error", data), o.standard_error_deg);
+            w.field(unitKey("value", data), o.value);
+            w.field(unitKey("standard_error", data), o.standard_error);
             w.endObject();
         }
         w.endArray();
@@ -71,9 +71,9 @@ void writeCurves(JsonWriter& w, const CalibrationData& data, const CalibrationRe
         w.field("column", columnOf(o.angle, data));
         w.field(data.sweep_column, o.moment_Nm);
         w.field("weight", o.weight);
-        w.field(unitKey("target", data), o.value_deg);
-        w.field(unitKey("fitted", data), r.fitted_deg[k]);
-        w.field(unitKey("residual", data), r.observed_residual_deg[k]);
+        w.field(unitKey("target", data), o.value);
+        w.field(unitKey("fitted", data), r.fitted[k]);
+        w.field(unitKey("residual", data), r.observed_residual[k]);
         w.endObject();
     }
     w.endArray();
@@ -119,14 +119,14 @@ std::string calibrationJson(const CalibrationResult& r, const ModelDescription& 
     w.field("observations", r.observations);
     w.field(unitKey("ssr", data, "2"), r.ssr_deg2);
     w.field("weighted_ssr", r.weighted_ssr);
-    w.field(unitKey("rms", data), r.rms_deg);
+    w.field(unitKey("rms", data), r.rms);
     w.key("steps").beginArray();
     for (size_t k = 0; k < r.target.size(); ++k) {
         w.beginObject();
         w.field(data.sweep_column, r.target[k].moment_Nm);
         w.field(unitKey("target", data), r.target[k].dtheta_deg);
-        w.field(unitKey("fitted", data), r.fitted_dtheta_deg[k]);
-        w.field(unitKey("residual", data), r.residual_deg[k]);
+        w.field(unitKey("fitted", data), r.fitted_response[k]);
+        w.field(unitKey("residual", data), r.residual[k]);
         w.endObject();
     }
     w.endArray();
@@ -143,11 +143,11 @@ std::string calibrationJson(const CalibrationResult& r, const ModelDescription& 
     w.key("slack_bounds_factor").beginArray().value(s.slack_lower_factor).value(s.slack_upper_factor).endArray();
     w.key("law_bounds_factor").beginArray().value(s.law_lower_factor).value(s.law_upper_factor).endArray();
     w.field("max_starts", s.max_starts);
-    w.field(unitKey("good_fit_rms", data), s.good_fit_rms_deg);
+    w.field(unitKey("good_fit_rms", data), s.good_fit_rms);
     w.field("max_iterations", s.max_iterations);
     w.field("tolerance", s.tolerance);
     w.field("max_relative_standard_error", s.max_relative_standard_error);
-    w.field(unitKey("max_offset", data), s.max_offset_deg);
+    w.field(unitKey("max_offset", data), s.max_offset);
     w.endObject();
     w.endObject();
     return w.str() + "\n";

@@ -74,7 +74,7 @@ FitProblem fitProblem(const ModelDescription& model, const CalibrationData& data
         const bool informs = !(measuredFromRest(o.angle) && o.moment_Nm == 0 && offset < 0);
         f.informative.push_back(informs);
         f.informing += informs;
-        f.residuals.target.push_back(o.value_deg);
+        f.residuals.target.push_back(o.value);
         if (f.weighted) f.residuals.root_weight.push_back(std::sqrt(o.weight));
         if (!f.offsets.empty()) f.residuals.offset_of.push_back(offset);
     }
@@ -156,8 +156,8 @@ public:
             parameterBounds(base, parameters[k], start_[k], settings, lower_[k], upper_[k]);
         }
         for (int k = np_; k < nx_; ++k) {
-            lower_[k] = -settings.max_offset_deg;
-            upper_[k] = settings.max_offset_deg;
+            lower_[k] = -settings.max_offset;
+            upper_[k] = settings.max_offset;
         }
     }
 
@@ -262,7 +262,7 @@ void Fit::run(CalibrationResult& out) {
         }
         // A converged start ends the search only where it fits the curve: a local minimum
         // of a curve with kinks is no proof that nothing fits better.
-        if (converged && std::sqrt(nlp->best_ssr / out.observations) <= settings_.good_fit_rms_deg) break;
+        if (converged && std::sqrt(nlp->best_ssr / out.observations) <= settings_.good_fit_rms) break;
     }
     out.sweeps = curve_.sweeps();
     out.rest_rule_differences = curve_.ruleDifferences();
@@ -288,36 +288,36 @@ void Fit::evaluateBest(CalibrationResult& out) {
         if (out.converged) out.explanation = "did not converge: the fitted model does not solve at every curve moment";
         out.converged = false;
         out.jacobian = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(n), nx_, kNaN);
-        out.fitted_deg.assign(n, kNaN);
+        out.fitted.assign(n, kNaN);
         return;
     }
     out.jacobian = problem_.residuals.jacobian(dvalue);
-    out.fitted_deg = curve_.values();
+    out.fitted = curve_.values();
     for (size_t k = 0; k < n; ++k)
         if (!problem_.residuals.offset_of.empty() && problem_.residuals.offset_of[k] >= 0)
-            out.fitted_deg[k] += best_x_[np_ + problem_.residuals.offset_of[k]];
+            out.fitted[k] += best_x_[np_ + problem_.residuals.offset_of[k]];
 }
 
 // The residuals at the best point, and their sums over the observations that inform the fit.
 void Fit::residuals(CalibrationResult& out) const {
     const size_t n = problem_.observations.size();
-    out.observed_residual_deg.resize(n);
+    out.observed_residual.resize(n);
     out.ssr_deg2 = 0;
     out.weighted_ssr = 0;
     for (size_t k = 0; k < n; ++k) {
         const CurveObservation& o = problem_.observations[k];
-        const double r = out.fitted_deg[k] - o.value_deg;
-        out.observed_residual_deg[k] = r;
+        const double r = out.fitted[k] - o.value;
+        out.observed_residual[k] = r;
         if (measuredFromRest(o.angle)) {
-            out.target.push_back({o.moment_Nm, o.value_deg});
-            out.fitted_dtheta_deg.push_back(out.fitted_deg[k]);
-            out.residual_deg.push_back(r);
+            out.target.push_back({o.moment_Nm, o.value});
+            out.fitted_response.push_back(out.fitted[k]);
+            out.residual.push_back(r);
         }
         if (!problem_.informative[k]) continue;
         out.ssr_deg2 += r * r;
         out.weighted_ssr += o.weight * r * r;
     }
-    out.rms_deg = std::sqrt(out.ssr_deg2 / out.observations);
+    out.rms = std::sqrt(out.ssr_deg2 / out.observations);
 }
 
 void Fit::result(CalibrationResult& out) {
@@ -334,7 +334,7 @@ void Fit::result(CalibrationResult& out) {
         p.upper = upper_[k];
         out.parameters.push_back(p);
     }
-    for (int k = 0; k < nx_ - np_; ++k) out.offsets[k].value_deg = best_x_[np_ + k];
+    for (int k = 0; k < nx_ - np_; ++k) out.offsets[k].value = best_x_[np_ + k];
     if (out.evaluated) fitStatistics(out, problem_.weighted, problem_.variance_known, settings_);
     else {
         out.condition_number = kNaN;

@@ -24,7 +24,7 @@
 // that rule (solveRest with p ± h, h = 1e-6 × |p|) — the one place the IFT cannot apply.
 //
 // Starts (deterministic): the model's own values; then, only while no start has converged
-// to an RMS residual within CalibrationSettings::good_fit_rms_deg, the best point so far
+// to an RMS residual within CalibrationSettings::good_fit_rms, the best point so far
 // moved by 5 % along the weakest eigen-directions of JᵀJ in relative parameters (the
 // weakest first, − then +, then the second weakest, ...): where a curve with kinks (a
 // ligament going slack, the rest leaving its zone) hides other minima. The best point of
@@ -64,13 +64,13 @@ const char* curveColumn(CurveAngle angle);
 
 // One measured value: `angle` at moment M of curve `curve`, with its weight in the sum of
 // squares (1/sd² for a standard deviation sd, or the curve's `weight` column; 1 if none).
-// For a tree model's force sweep `moment_Nm` holds the force [N] and `value_deg` the
+// For a tree model's force sweep `moment_Nm` holds the force [N] and `value` the
 // displacement [mm] (CalibrationData::sweep_column, unit): the fit is the same in any unit.
 struct CurveObservation {
     int curve = 0;
     CurveAngle angle = CurveAngle::Flexion;
     double moment_Nm = 0;
-    double value_deg = 0;
+    double value = 0;  // [the curves' unit: deg or mm]
     double weight = 1;
     int line = 0;  // the line of the curve's file it was read from (0: not read from a file)
 };
@@ -137,9 +137,9 @@ struct CalibrationSettings {
     int max_starts = 5;  // of the deterministic starts above
     // A converged start whose RMS residual is at most this ends the search; otherwise the
     // next start is tried (a measured curve with noise tries them all).
-    double good_fit_rms_deg = 1e-6;
-    int max_iterations = 60;   // Ipopt's, for the first start (half for each further one)
-    double tolerance = 1e-10;  // Ipopt's tol
+    double good_fit_rms = 1e-6;  // [the curves' unit: deg or mm]
+    int max_iterations = 60;     // Ipopt's, for the first start (half for each further one)
+    double tolerance = 1e-10;    // Ipopt's tol
     // Iterations whose objective changes by less than 1e-9 (relative) that end a start as
     // converged: a minimum on a kink of the response. 0: a start ends only at Ipopt's tol
     // (for a curve the model can fit exactly, where a stall is a local minimum to escape).
@@ -147,8 +147,8 @@ struct CalibrationSettings {
     // A parameter is identifiable only while its standard error is at most this share of
     // its value: 5 % of a slack length is a strain of 5 %, more than the prestrains studied.
     double max_relative_standard_error = 0.05;
-    // The offsets' bounds, ± this [deg].
-    double max_offset_deg = 90;
+    // The offsets' bounds, ± this [the curves' unit: deg or mm].
+    double max_offset = 90;
 };
 
 struct CalibratedParameter {
@@ -175,8 +175,8 @@ struct CalibratedParameter {
 struct CalibratedOffset {
     int curve = 0;
     CurveAngle angle = CurveAngle::Flexion;
-    double value_deg = 0;
-    double standard_error_deg = 0;  // as a parameter's
+    double value = 0;           // [the curves' unit: deg or mm]
+    double standard_error = 0;  // as a parameter's
 };
 
 struct CalibrationResult {
@@ -192,13 +192,14 @@ struct CalibrationResult {
     std::string status;              // Ipopt's status at the best start, or why nothing was fitted
     std::string explanation;         // the outcome in words: why a fit failed, or that it converged
     std::vector<CurvePoint> target;  // the flexion (or a tree model's response) observations, in the order given
-    std::vector<double> fitted_dtheta_deg;  // the fitted model's Δθ (or response) at each target moment
-    std::vector<double> residual_deg;       // fitted − target
-    // Every observation: the fitted model's value (its curve's offset included) and the residual.
+    std::vector<double> fitted_response;  // the fitted model's Δθ (or response) at each target moment
+    std::vector<double> residual;         // fitted − target [the curves' unit: deg or mm]
+    // Every observation: the fitted model's value (its curve's offset included) and the residual
+    // [the curves' unit: deg or mm].
     std::vector<CurveObservation> observed;
-    std::vector<double> fitted_deg;
-    std::vector<double> observed_residual_deg;
-    double rms_deg = 0;       // √(SSR/n), unweighted
+    std::vector<double> fitted;
+    std::vector<double> observed_residual;
+    double rms = 0;           // √(SSR/n), unweighted [the curves' unit: deg or mm]
     double ssr_deg2 = 0;      // unweighted, over the observations that inform the fit
     double weighted_ssr = 0;  // Σ w r²
     int observations = 0;     // points that inform the fit (not a Δθ at M = 0 without an offset: 0 by definition)

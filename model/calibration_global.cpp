@@ -10,7 +10,7 @@ GlobalFitResult calibrateSlackLengthsGlobally(const ModelDescription& model, con
     GlobalFitResult out;
     out.fit = calibrateSlackLengths(model, curve, settings.local);
     out.starts = 1;
-    out.optimum = out.fit.evaluated && out.fit.rms_deg <= settings.optimum_rms_deg;
+    out.optimum = out.fit.evaluated && out.fit.rms <= settings.optimum_rms_deg;
     CalibrationSettings further = settings.local;
     further.max_starts = 1;
     further.max_iterations = settings.further_max_iterations;
@@ -27,10 +27,10 @@ GlobalFitResult calibrateSlackLengthsGlobally(const ModelDescription& model, con
         } catch (const std::invalid_argument&) {
             continue;  // this start's model does not solve: the others may
         }
-        if (!fit.evaluated || (out.fit.evaluated && fit.rms_deg >= out.fit.rms_deg)) continue;
+        if (!fit.evaluated || (out.fit.evaluated && fit.rms >= out.fit.rms)) continue;
         out.fit = std::move(fit);
         out.best_start = static_cast<int>(s) + 1;
-        out.optimum = out.fit.rms_deg <= settings.optimum_rms_deg;
+        out.optimum = out.fit.rms <= settings.optimum_rms_deg;
     }
     return out;
 }

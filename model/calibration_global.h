@@ -29,7 +29,7 @@ struct GlobalFitResult {
     CalibrationResult fit;  // the best local fit's (the lowest RMS among those that solved)
     int starts = 0;         // local fits tried, the model's own included
     int best_start = 0;     // 0: the model's own slack lengths; k: starts_mm[k − 1]
-    bool optimum = false;   // fit.rms_deg ≤ optimum_rms_deg
+    bool optimum = false;   // fit.rms ≤ optimum_rms_deg
 };
 
 // Every slack length of `model` fitted to `curve`: locally from the model's own slack

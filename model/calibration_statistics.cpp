@@ -103,7 +103,7 @@ void fitStatistics(CalibrationResult& out, bool weighted, bool variance_known, c
         const double per_deg = seen ? std::sqrt(inverse(j, j)) : kNaN;
         const double se = seen ? std::sqrt(sigma2 * inverse(j, j)) : kNaN;
         if (j >= np) {
-            out.offsets[j - np].standard_error_deg = se;
+            out.offsets[j - np].standard_error = se;
             continue;
         }
         CalibratedParameter& p = out.parameters[j];
@@ -126,7 +126,7 @@ std::string identifiabilityVerdict(const CalibrationResult& out) {
     std::string s =
         "the curves identify " + std::to_string(identified) + " of the " + std::to_string(n) + " parameters fitted";
     int unseen_offsets = 0;
-    for (const CalibratedOffset& o : out.offsets) unseen_offsets += !std::isfinite(o.standard_error_deg);
+    for (const CalibratedOffset& o : out.offsets) unseen_offsets += !std::isfinite(o.standard_error);
     if (unseen_offsets > 0)
         s += "; " + std::to_string(unseen_offsets) + " of the " + std::to_string(out.offsets.size()) +
              " offsets are not determined (a zero that trades off against parameters moving the rest)";

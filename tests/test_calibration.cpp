@@ -18,7 +18,7 @@ constexpr std::uint64_t kSeed = 20261213;
 
 void printFit(const CalibrationResult& r, const std::vector<double>& truth) {
     std::printf("%d Ipopt iterations, %d starts, %d sweeps, %d rest-rule Jacobians, RMS %.3e deg; %s\n", r.iterations,
-                r.starts_tried, r.sweeps, r.rest_rule_differences, r.rms_deg, r.explanation.c_str());
+                r.starts_tried, r.sweeps, r.rest_rule_differences, r.rms, r.explanation.c_str());
     std::printf("%-6s %10s %12s %12s %12s\n", "lig", "true_mm", "fitted_mm", "error_mm", "se_mm");
     for (size_t i = 0; i < truth.size(); ++i) {
         const CalibratedParameter& p = r.parameters[i];
@@ -40,10 +40,10 @@ TEST(Calibration, RecoversKnownSlackLengthsOfTheReferenceAnkle) {
     EXPECT_TRUE(r.converged) << r.status;
     EXPECT_EQ(r.explanation.rfind("converged: ", 0), 0u) << r.explanation;
     printFit(r, truth);
-    for (size_t k = 0; k < curve.size(); ++k) EXPECT_LE(std::abs(r.residual_deg[k]), 1e-4) << "step " << k;
+    for (size_t k = 0; k < curve.size(); ++k) EXPECT_LE(std::abs(r.residual[k]), 1e-4) << "step " << k;
     // The fitted model gives back its own curve.
     const std::vector<CurvePoint> again = test::curveOf(r.model);
-    for (size_t k = 0; k < curve.size(); ++k) EXPECT_NEAR(again[k].dtheta_deg, r.fitted_dtheta_deg[k], 1e-9);
+    for (size_t k = 0; k < curve.size(); ++k) EXPECT_NEAR(again[k].dtheta_deg, r.fitted_response[k], 1e-9);
 }
 
 // Two curves off the steps may end in a local minimum near the truth (the further starts
@@ -76,9 +76,9 @@ TEST(Calibration, FitsTwoCurvesOffTheStepsWithAnOffsetAndWeights) {
     ASSERT_TRUE(r.evaluated);
     printFit(r, truth);
     ASSERT_EQ(r.offsets.size(), 1u);
-    EXPECT_NEAR(r.offsets[0].value_deg, 0.7, 0.01);
-    EXPECT_LE(r.rms_deg, 0.02);
-    EXPECT_FALSE(std::isnan(r.offsets[0].standard_error_deg));
+    EXPECT_NEAR(r.offsets[0].value, 0.7, 0.01);
+    EXPECT_LE(r.rms, 0.02);
+    EXPECT_FALSE(std::isnan(r.offsets[0].standard_error));
     EXPECT_EQ(r.observations, 50);  // every point informs: the offset makes curve 0's zero one too
 }
 

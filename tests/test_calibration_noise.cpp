@@ -64,7 +64,7 @@ TEST(CalibrationNoise, FitsWithinTheNoiseAndIdentifiedSlackLengthsWithinThreeSta
         fits_within_noise += fits;
         EXPECT_TRUE(fits) << "seed " << seed << ": weighted SSR " << r.weighted_ssr << " for " << dof << " dof";
         std::printf("seed %2d: offset %+.3f fitted %+.3f ± %.3f deg, RMS %.4f deg, χ² %.1f/%d, %s\n", seed, offset_deg,
-                    r.offsets[0].value_deg, r.offsets[0].standard_error_deg, r.rms_deg, r.weighted_ssr, dof,
+                    r.offsets[0].value, r.offsets[0].standard_error, r.rms, r.weighted_ssr, dof,
                     r.identifiability.c_str());
         for (size_t i = 0; i < truth.size(); ++i) {
             const CalibratedParameter& p = r.parameters[i];

@@ -101,7 +101,7 @@ void expectRecovered(const ModelDescription& truth, const ModelDescription& star
     settings.stall_iterations = 0;  // an exact fit exists: a stall is not a minimum
     const CalibrationResult r = calibrate(start, ownCurve(truth, p), p, settings);
     EXPECT_TRUE(r.converged) << r.explanation;
-    EXPECT_LT(r.rms_deg, 1e-8);
+    EXPECT_LT(r.rms, 1e-8);
     ASSERT_EQ(r.parameters.size(), p.size());
     for (size_t k = 0; k < p.size(); ++k) {
         std::printf("  %s.%s: start %.6f, true %.6f, fitted %.9f\n", r.parameters[k].ligament.c_str(),

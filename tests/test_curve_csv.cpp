@@ -70,7 +70,7 @@ TEST(CurveCsv, ByteOrderMarkAndQuotedHeaderRead) {
 
 TEST(CurveCsv, ADenormalIsAFiniteNumber) {
     const CalibrationData d = read("moment_Nm,dtheta_deg\n1,1e-310\n", test::referenceModel());
-    EXPECT_EQ(d.observations[0].value_deg, 1e-310);
+    EXPECT_EQ(d.observations[0].value, 1e-310);
     expectRefused("moment_Nm,dtheta_deg\n1,1e999\n", 2, "not a finite number");
     expectRefused("moment_Nm,dtheta_deg\n1,nan\n", 2, "not a finite number");
     expectRefused("moment_Nm,dtheta_deg\n1,inf\n", 2, "not a finite number");

@@ -26,7 +26,7 @@ CalibratedSlack fitCalibratedSlack(const CandidateRecord& rec, const std::vector
     // not found the fit: no stall criterion.
     settings.local.stall_iterations = 0;
     settings.optimum_rms_deg = kCalibratedOptimum_deg;
-    settings.local.good_fit_rms_deg = settings.optimum_rms_deg;
+    settings.local.good_fit_rms = settings.optimum_rms_deg;
     std::vector<std::vector<double>> starts;
     for (const std::vector<double>& s : other_slack_mm)
         if (s.size() == n_lig && s != base_slack_mm) starts.push_back(s);
@@ -41,7 +41,7 @@ CalibratedSlack fitCalibratedSlack(const CandidateRecord& rec, const std::vector
     }
     try {
         const GlobalFitResult fit = calibrateSlackLengthsGlobally(start, curve, starts, settings);
-        out.outcome = {true, fit.fit.rms_deg, fit.starts, fit.optimum};
+        out.outcome = {true, fit.fit.rms, fit.starts, fit.optimum};
         if (fit.fit.evaluated) {
             out.solved = true;
             out.slack_mm = fit.fit.slack_mm;

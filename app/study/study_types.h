@@ -171,9 +171,10 @@ struct StudySummary {
     int candidates = 0;
     int accepted = 0;
     double success_ratio = 0;
-    // For the report's Figs. 3–4 analogues: the base model's own response (Δθ [deg] at each
-    // load step from its rest location; empty if it was not solved) and the sweep moments
-    // [N·m] of the load steps (empty: taken from StudyDescription::base.load.momentAt(k)).
+    // For the report's Figs. 3–4 analogues: the base model's own response (in the response's
+    // unit, deg or mm, at each load step from its rest location; empty if it was not solved)
+    // and the sweep moments [N·m] of the load steps (empty: taken from
+    // StudyDescription::base.load.momentAt(k)).
     Curve base_response;
     std::vector<double> moments_Nm;
 };

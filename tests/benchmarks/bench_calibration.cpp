@@ -45,7 +45,7 @@ void BM_CalibrateSixSlackLengths(benchmark::State& state) {
     ankle::CalibrationResult r;
     for (auto _ : state) {
         r = ankle::calibrateSlackLengths(m, curve);
-        benchmark::DoNotOptimize(r.rms_deg);
+        benchmark::DoNotOptimize(r.rms);
     }
     state.counters["iterations"] = r.iterations;
     state.counters["sweeps"] = r.sweeps;
@@ -65,7 +65,7 @@ void BM_CalibrateTwentyDraws(benchmark::State& state) {
         for (const auto& curve : curves) {
             const ankle::CalibrationResult r = ankle::calibrateSlackLengths(m, curve);
             double worst = 0;
-            for (double x : r.residual_deg) worst = std::max(worst, std::abs(x));
+            for (double x : r.residual) worst = std::max(worst, std::abs(x));
             fitted += worst <= 1e-4;
             one_start += r.starts_tried == 1;
         }
