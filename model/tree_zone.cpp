@@ -262,12 +262,16 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
     // first gap is the start's largest constraint's size, up to 1 mm: its centre is then a
     // few Newton steps away, where a gap of 1e-3 mm from a start millimetres outside Z
     // takes hundreds of damped ones (a knee's, for one); past 1 mm the first barrier is so
-    // flat that its centring stalls on round-off.
+    // flat that its centring stalls on round-off. Where a centring stalls all the same,
+    // phase I is tried again from the start with the narrow first gap.
     Eigen::VectorXd interior = from;
     const double limit = barrier.maxLimit(from);
+    bool stalled = false;
     if (!(limit < -kInteriorDepth_mm) &&
-        !findInterior(barrier, interior, limit, zone.newton_steps, std::clamp(std::abs(limit), 1e-3, 1.0)))
-        return zone;
+        !findInterior(barrier, interior, limit, zone.newton_steps, std::clamp(std::abs(limit), 1e-3, 1.0), &stalled)) {
+        interior = from;
+        if (!stalled || !findInterior(barrier, interior, limit, zone.newton_steps)) return zone;
+    }
 
     zone.exists = true;
     zone.rest = interior;

@@ -170,14 +170,20 @@ constexpr double kInteriorDepth_mm = 1e-9;
 // Phase I from `interior`, where the largest constraint is `limit`: the smallest s with
 // every h_i ≤ s, far enough to tell an interior from none. True where it finds one, and
 // `interior` is then inside Z. The path starts at s = max(0, limit) + margin with the gap
-// m/t = margin [mm].
+// m/t = margin [mm]. `stalled`, where given, says whether a centring stalled (the answer
+// is then no proof that Z has no interior).
 template <class Barrier, class Point>
-bool findInterior(Barrier& b, Point& interior, double limit, int& steps, double margin_mm = 1e-3) {
+bool findInterior(Barrier& b, Point& interior, double limit, int& steps, double margin_mm = 1e-3,
+                  bool* stalled = nullptr) {
     const int m = b.constraints();
     double s = std::max(0.0, limit) + margin_mm;
     b.setGoal(Barrier::Goal::PhaseOne);
+    if (stalled) *stalled = false;
     for (double t = m / margin_mm; t < 1e16; t *= kGrowth) {
-        if (!b.centre(interior, s, t, steps)) return false;
+        if (!b.centre(interior, s, t, steps)) {
+            if (stalled) *stalled = true;
+            return false;
+        }
         if (s < 0) return true;
         if (s - m / t > -kInteriorDepth_mm) return false;  // the minimax of the h_i is ≥ −depth
     }
