@@ -1,10 +1,12 @@
-// The 3 × 3 (and 4 × 4) linear algebra of a planar joint's Newton steps, written out:
-// Eigen's algorithms for a dynamic-size matrix (what GenMatrix is), operation for
-// operation, so the same bits, without the dynamic-size loops, blocks and copies.
+// The 3 × 3 (and 4 × 4) linear algebra of a planar joint's Newton steps, and the LU of a
+// tree's few coordinates, written out: Eigen's algorithms for a dynamic-size matrix (what
+// GenMatrix and Eigen::MatrixXd are), operation for operation, so the same bits, without
+// the dynamic-size loops, blocks and copies.
 // (Eigen's own fixed-size 3 × 3 solvers unroll in another order, and so round otherwise.)
 // tests/test_small_linear_algebra.cpp checks the bits against Eigen.
 #pragma once
 
+#include <Eigen/LU>
 #include <cmath>
 #include <utility>
 
@@ -123,5 +125,65 @@ bool shiftedCholeskySolve4(const Matrix& A, double shift, const double* b, doubl
     }
     return true;
 }
+
+// Eigen::PartialPivLU<Eigen::MatrixXd>: its factorisation once, then any number of solves,
+// with Eigen's bits. Up to kWrittenOut rows it is written out as partialPivLuSolve3 is
+// (Eigen's unblocked LU, which it runs below 16 rows, and its triangular solves, one panel
+// of 8); more go to Eigen itself.
+class SmallPartialPivLu {
+public:
+    static constexpr int kWrittenOut = 8;
+
+    void compute(const Eigen::MatrixXd& A) {
+        n_ = static_cast<int>(A.rows());
+        if (n_ > kWrittenOut) {
+            big_.compute(A);
+            return;
+        }
+        for (int j = 0; j < n_; ++j)
+            for (int i = 0; i < n_; ++i) lu_[j][i] = A(i, j);
+        for (int k = 0; k < n_; ++k) {
+            int pivot = k;
+            double biggest = std::abs(lu_[k][k]);
+            for (int i = k + 1; i < n_; ++i)
+                if (std::abs(lu_[k][i]) > biggest) {
+                    biggest = std::abs(lu_[k][i]);
+                    pivot = i;
+                }
+            transposition_[k] = pivot;
+            if (biggest != 0) {
+                if (pivot != k)
+                    for (int j = 0; j < n_; ++j) std::swap(lu_[j][k], lu_[j][pivot]);
+                for (int i = k + 1; i < n_; ++i) lu_[k][i] /= lu_[k][k];
+            }
+            for (int j = k + 1; j < n_; ++j)
+                for (int i = k + 1; i < n_; ++i) lu_[j][i] -= lu_[j][k] * lu_[k][i];
+        }
+    }
+
+    // x = A⁻¹ b for the A last computed (x resized to it).
+    void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+        if (n_ > kWrittenOut) {
+            x = big_.solve(b);
+            return;
+        }
+        x = b;
+        for (int k = 0; k < n_; ++k) std::swap(x[k], x[transposition_[k]]);
+        for (int i = 0; i < n_; ++i)
+            if (x[i] != 0)
+                for (int s = i + 1; s < n_; ++s) x[s] -= x[i] * lu_[i][s];
+        for (int i = n_ - 1; i >= 0; --i)
+            if (x[i] != 0) {
+                x[i] /= lu_[i][i];
+                for (int s = 0; s < i; ++s) x[s] -= x[i] * lu_[i][s];
+            }
+    }
+
+private:
+    int n_ = 0;
+    double lu_[kWrittenOut][kWrittenOut] = {};  // [column][row], as Eigen's column-major storage
+    int transposition_[kWrittenOut] = {};
+    Eigen::PartialPivLU<Eigen::MatrixXd> big_;
+};
 
 }  // namespace ankle

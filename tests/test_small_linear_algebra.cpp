@@ -1,5 +1,6 @@
-// The written-out 3 × 3 solvers of a planar Newton step give Eigen's bits (the study's
-// results depend on them): random, symmetric, indefinite, singular and tied matrices.
+// The written-out solvers of a planar Newton step (3 × 3) and of a tree's few coordinates
+// give Eigen's bits (the study's results depend on them): random, symmetric, indefinite,
+// singular and tied matrices.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -87,6 +88,39 @@ TEST(SmallLinearAlgebra, ShiftedCholeskySolveAndDotAreEigensToTheBit) {
     }
     EXPECT_GT(solved, 50000);
     EXPECT_GT(failed, 10000);
+}
+
+// A tree's Newton steps: one factorisation, several right-hand sides, 1 to 10 rows (the
+// written-out ones and Eigen's beyond them).
+TEST(SmallLinearAlgebra, PartialPivLuIsEigensToTheBit) {
+    std::mt19937_64 rng(15);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::uniform_int_distribution<int> small(-2, 2);
+    SmallPartialPivLu ours;
+    Eigen::VectorXd x;
+    int singular = 0;
+    for (int k = 0; k < 100000; ++k) {
+        const int n = 1 + k % 10, kind = (k / 10) % 4;
+        Eigen::MatrixXd A(n, n);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) A(i, j) = kind == 3 ? small(rng) : u(rng) * std::pow(10.0, 4 * u(rng));
+        if (kind == 1) A = (A * A.transpose()).eval();    // symmetric
+        if (kind == 2 && n > 1) A.col(n - 1) = A.col(0);  // singular
+        const Eigen::PartialPivLU<Eigen::MatrixXd> eigen(A);
+        ours.compute(A);
+        for (int r = 0; r < 2; ++r) {
+            Eigen::VectorXd b(n);
+            for (int i = 0; i < n; ++i) b[i] = (k + i + r) % 5 == 0 ? 0.0 : u(rng);
+            const Eigen::VectorXd expected = eigen.solve(b);
+            ours.solve(b, x);
+            ASSERT_EQ(n, x.size());
+            ASSERT_EQ(0, std::memcmp(expected.data(), x.data(), n * sizeof(double))) << A << "\n"
+                                                                                     << expected.transpose() << "\n"
+                                                                                     << x.transpose();
+            singular += !expected.allFinite();
+        }
+    }
+    EXPECT_GT(singular, 1000);  // the zero pivots' infinities and NaNs compared too
 }
 
 }  // namespace
