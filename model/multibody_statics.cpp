@@ -2,15 +2,17 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <utility>
 
 #include "description/response_quantity.h"
 #include "model/continuation.h"
 #include "model/newton_control.h"
+#include "model/small_linear_algebra.h"
+#include "model/stiffness_certificate.h"
 #include "model/tree_rest.h"
 
 namespace ankle {
@@ -91,7 +93,7 @@ private:
     // K du = Q, backtracking on ½|Q|².
     bool newtonStep(double m0) {
         lu_.compute(at_.K);
-        du_ = lu_.solve(at_.Q);
+        lu_.solve(at_.Q, du_);
         for (double t = 1; t > 1e-4 && du_.allFinite(); t *= 0.5)
             if (lowers(t, du_, (1 - 1e-4 * t) * m0)) return true;
         return false;
@@ -106,7 +108,9 @@ private:
         D2_ = D_.cwiseAbs2();
         const auto solve = [&](const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
             lu_.compute(A);
-            return Eigen::VectorXd(lu_.solve(b));
+            Eigen::VectorXd x;
+            lu_.solve(b, x);
+            return x;
         };
         return raiseDampingUntilTaken(KtK_, KtQ_, D2_, mu, solve,
                                       [&](const Eigen::VectorXd& du) { return lowers(1, du, m0); });
@@ -125,7 +129,7 @@ private:
             A_ = at_.K;
             A_.diagonal() += lambda * D_;
             lu_.compute(A_);
-            du_ = lu_.solve(at_.Q);
+            lu_.solve(at_.Q, du_);
             if (!du_.allFinite()) continue;
             if (lowers(1, du_, m0)) return true;
         }
@@ -150,17 +154,21 @@ private:
     Evaluation at_, trial_;
     Eigen::VectorXd du_, D_, D2_, KtQ_;
     Eigen::MatrixXd A_, KtK_;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    SmallPartialPivLu lu_;  // with Eigen's bits
 };
 
 }  // namespace
 
-void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
+void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e, EigenvalueReport eigenvalues) {
     if (K.size() == 0 || !K.allFinite()) return;
     // Workspaces kept from one point to the next: the same sizes, so nothing is allocated.
     thread_local Eigen::MatrixXd S;
     thread_local Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
     S.noalias() = 0.5 * (K + K.transpose());
+    if (eigenvalues == EigenvalueReport::WhenUndecided && certainlyWellConditioned(S)) {
+        e.min_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+        return;
+    }
     eig.compute(S, Eigen::EigenvaluesOnly);
     e.min_eigenvalue = eig.eigenvalues().minCoeff();
     const double max = eig.eigenvalues().maxCoeff();
@@ -173,7 +181,8 @@ void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e) {
 namespace {
 
 // Newton's iteration from where `newton` started, to the tolerance or the budget.
-TreeEquilibrium iterate(TreeNewton& newton, const SolverSettings& settings, int max_iterations) {
+TreeEquilibrium iterate(TreeNewton& newton, const SolverSettings& settings, int max_iterations,
+                        EigenvalueReport eigenvalues = EigenvalueReport::Always) {
     TreeEquilibrium e;
     double mu = 0;  // 0: Newton; > 0: damped
     for (int it = 0;; ++it) {
@@ -186,7 +195,7 @@ TreeEquilibrium iterate(TreeNewton& newton, const SolverSettings& settings, int 
     }
     e.q = newton.q();
     e.residual = residualNorm(newton.at().Q);
-    judgeStability(newton.at().K, e);
+    judgeStability(newton.at().K, e, eigenvalues);
     return e;
 }
 
@@ -200,8 +209,8 @@ bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 // step's predictor.
 class TreeContinuation {
 public:
-    TreeContinuation(const MultibodySystem& system, const SolverSettings& settings)
-        : system_(system), settings_(settings), newton_(system) {}
+    TreeContinuation(const MultibodySystem& system, const SolverSettings& settings, EigenvalueReport eigenvalues)
+        : system_(system), settings_(settings), eigenvalues_(eigenvalues), newton_(system) {}
 
     TreeEquilibrium step(const Eigen::VectorXd& from, double s0, double s1, int& subdivisions) {
         const auto solve = [&](const Eigen::VectorXd& start, double a, double b) { return solveFrom(start, a, b); };
@@ -212,13 +221,13 @@ public:
 private:
     TreeEquilibrium solveFrom(const Eigen::VectorXd& from, double s0, double s1) {
         bool predicted = startPredicted(from, s0, s1);
-        TreeEquilibrium e = iterate(newton_, settings_, settings_.max_newton_iterations);
+        TreeEquilibrium e = iterate(newton_, settings_, settings_.max_newton_iterations, eigenvalues_);
         // Where Newton fails from the prediction, the solved point itself is the start tried
         // before the step is halved: a prediction loses no step that start reaches.
         if (!e.solved && predicted) {
             const int spent = e.iterations;
             newton_.start(from, s1);
-            e = iterate(newton_, settings_, settings_.max_newton_iterations);
+            e = iterate(newton_, settings_, settings_.max_newton_iterations, eigenvalues_);
             e.iterations += spent;
             predicted = false;
         }
@@ -255,8 +264,8 @@ private:
         Q1_ = at.Q + h * dQ_;
         if (at.K.allFinite()) {
             lu_.compute(at.K);
-            tangent_ = lu_.solve(dQ_);
-            du_ = lu_.solve(at.Q);
+            lu_.solve(dQ_, tangent_);
+            lu_.solve(at.Q, du_);
             du_ += h * tangent_;
             if (kept_.has_origin) du_ += (0.5 * h * h / (s0 - kept_.origin_sweep)) * (tangent_ - kept_.origin_tangent);
             if (du_.allFinite()) {
@@ -284,10 +293,11 @@ private:
 
     const MultibodySystem& system_;
     const SolverSettings& settings_;
+    EigenvalueReport eigenvalues_;
     TreeNewton newton_;
     Kept kept_;
     Eigen::VectorXd dQ_, Q1_, tangent_, du_, predicted_q_;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    SmallPartialPivLu lu_;  // with Eigen's bits
 };
 
 }  // namespace
@@ -304,7 +314,7 @@ TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const 
 }
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings,
-                         const Eigen::VectorXd& start) {
+                         const Eigen::VectorXd& start, EigenvalueReport eigenvalues) {
     TreeSweep out;
     // The rest by the rest rule where nothing is loaded, else the unique equilibrium
     // (model/tree_rest.h): defined by the model and its reference, not by a solver's path;
@@ -323,7 +333,7 @@ TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const 
     // neutral zone in its direction (the rest where there is none): each chain starts there.
     const TreeResponseRange& ends = out.zone.response;
     const bool up_is_hi = generalResponse(load).risesWithLoad(load);
-    TreeContinuation continuation(system, settings);
+    TreeContinuation continuation(system, settings, eigenvalues);
     continueFromRest(
         out.points, out.rest, [](const TreeSweepPoint& p) { return p.sweep; },
         [&](int dir) { return (dir > 0) == up_is_hi ? ends.hi_q : ends.lo_q; },

@@ -26,7 +26,8 @@ struct TreeEquilibrium {
     double residual = 0;
     int iterations = 0;
     bool minimised = false;  // found by minimising the energy (model/tree_rest.h), not by Newton
-    double min_eigenvalue = 0;
+    double min_eigenvalue =
+        0;  // of the stiffness's symmetric part; NaN where EigenvalueReport::WhenUndecided left it out
     FailureReason reason = FailureReason::None;
     std::string detail;
 };
@@ -49,13 +50,15 @@ TreeEquilibrium solveTree(const MultibodySystem& system, const Eigen::VectorXd& 
                           const SolverSettings& settings, int max_iterations);
 
 // Unstable where the stiffness's symmetric part has a clearly negative eigenvalue: e's
-// min_eigenvalue from K, and its verdict where it solved.
-void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e);
+// min_eigenvalue from K, and its verdict where it solved. With WhenUndecided, a Cholesky
+// factorisation that certifies the verdict leaves the eigenvalue out.
+void judgeStability(const Eigen::MatrixXd& K, TreeEquilibrium& e,
+                    EigenvalueReport eigenvalues = EigenvalueReport::Always);
 
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings);
 // The same with the rest sought from `start`: a rest already found (model/tree_rest_strain.h's,
-// whose slack lengths hold their strains there).
+// whose slack lengths hold their strains there); the load points' eigenvalues as asked.
 TreeSweep solveTreeSweep(const MultibodySystem& system, const Load& load, const SolverSettings& settings,
-                         const Eigen::VectorXd& start);
+                         const Eigen::VectorXd& start, EigenvalueReport eigenvalues = EigenvalueReport::Always);
 
 }  // namespace ankle

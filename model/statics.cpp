@@ -12,6 +12,7 @@
 #include "model/ipopt_statics.h"
 #include "model/newton_control.h"
 #include "model/small_linear_algebra.h"
+#include "model/stiffness_certificate.h"
 
 namespace ankle {
 
@@ -78,33 +79,6 @@ bool symmetricPartPositiveDefinite(const GenMatrix& K) {
 GenVector luSolve(const GenMatrix& A, const GenVector& b) {
     if (A.rows() == 3) return partialPivLuSolve3(A, b);
     return Eigen::PartialPivLU<GenMatrix>(A).solve(b);
-}
-
-// Whether S − τI has a Cholesky factorisation with τ = 2·kNearSingular·‖S‖∞ (a bound on
-// |λmax|): then λmin > τ less roundoff of order n·ε·‖S‖∞, far above kNearSingular·|λmax|,
-// and eigenvalues computed to within roundoff would say stable and well conditioned too.
-bool certainlyWellConditioned(const GenMatrix& S) {
-    const int n = static_cast<int>(S.rows());
-    double norm = 0;  // ‖S‖∞, the largest absolute row sum
-    for (int i = 0; i < n; ++i) {
-        double row = 0;
-        for (int j = 0; j < n; ++j) row += std::abs(S(i, j));
-        norm = std::max(norm, row);
-    }
-    const double tau = 2 * StaticsSolver::kNearSingular * norm;
-    double L[6][6];
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j <= i; ++j) {
-            double sum = S(i, j) - (i == j ? tau : 0.0);
-            for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
-            if (i == j) {
-                if (!(sum > 0)) return false;
-                L[i][i] = std::sqrt(sum);
-            } else {
-                L[i][j] = sum / L[j][j];
-            }
-        }
-    return true;
 }
 
 bool sameBits(const Pose& a, const Pose& b) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "description/joint_types.h"
 #include "description/validate.h"
@@ -322,6 +323,36 @@ TEST(Multibody, ThreeBodyPlanarSweepSolves) {
     EXPECT_TRUE(sweep.complete());
     EXPECT_EQ(system.coordinateColumns(), (std::vector<std::string>{"talocrural.theta_deg", "talocrural.x_mm",
                                                                     "talocrural.y_mm", "subtalar.theta_deg"}));
+}
+
+// As the study solves a sweep (EigenvalueReport::WhenUndecided): every point the same to
+// the bit and judged the same, its eigenvalue left out only where a Cholesky test certifies
+// the verdict.
+TEST(Multibody, SweepWithoutEigenvaluesIsTheSameSweep) {
+    for (const ModelDescription& m :
+         {threeBodyPlanar(), readModelFile(std::string(ANKLE_SOURCE_DIR) + "/xml/knee_lachman.xml")}) {
+        const MultibodySystem system(m);
+        const TreeSweep all = solveTreeSweep(system, m.load, m.solver, system.start(), EigenvalueReport::Always);
+        const TreeSweep study =
+            solveTreeSweep(system, m.load, m.solver, system.start(), EigenvalueReport::WhenUndecided);
+        ASSERT_EQ(all.points.size(), study.points.size());
+        int left_out = 0;
+        for (std::size_t i = 0; i < all.points.size(); ++i) {
+            const TreeEquilibrium &a = all.points[i].equilibrium, &b = study.points[i].equilibrium;
+            EXPECT_EQ(a.solved, b.solved) << m.name << " point " << i;
+            EXPECT_EQ(a.reason, b.reason);
+            EXPECT_EQ(a.iterations, b.iterations);
+            ASSERT_EQ(a.q.size(), b.q.size());
+            EXPECT_EQ(0, std::memcmp(a.q.data(), b.q.data(), sizeof(double) * static_cast<std::size_t>(a.q.size())));
+            if (std::isnan(b.min_eigenvalue)) {
+                ++left_out;
+                EXPECT_GT(a.min_eigenvalue, 0.0);  // certified: positive definite
+            } else {
+                EXPECT_EQ(a.min_eigenvalue, b.min_eigenvalue);
+            }
+        }
+        EXPECT_GT(left_out, 0) << m.name;
+    }
 }
 
 TEST(Multibody, NewElementsWriteAndReadBack) {

@@ -105,7 +105,8 @@ VariantOutcome solveVariant(AnkleSystem& system, const ModelDescription& model, 
 
 VariantOutcome solveTreeVariant(const ModelDescription& model, const std::optional<Eigen::VectorXd>& start) {
     const MultibodySystem system(model);
-    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver, start.value_or(system.start()));
+    const TreeSweep sweep = solveTreeSweep(system, model.load, model.solver, start.value_or(system.start()),
+                                           EigenvalueReport::WhenUndecided);
     VariantOutcome out;
     out.tree = true;
     keepZone(sweep.zone, out);

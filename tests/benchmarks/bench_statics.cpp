@@ -36,20 +36,31 @@ void BM_WholeCurveStudy(benchmark::State& state) {
 BENCHMARK(BM_WholeCurveStudy)->Unit(benchmark::kMicrosecond);
 
 // A three-body planar ankle (tests/data/three_body_planar.xml: a planar talocrural and a
-// pin subtalar joint, a via point), by the general statics: rest and the 51-step curve.
-void BM_WholeCurveThreeBodyPlanar(benchmark::State& state) {
+// pin subtalar joint, a via point), by the general statics: rest and the 51-step curve,
+// with every point's eigenvalues (as BM_WholeCurve) and as the study solves it (as
+// BM_WholeCurveStudy).
+void wholeCurveThreeBodyPlanar(benchmark::State& state, ankle::EigenvalueReport eigenvalues) {
     const ankle::ModelDescription model =
         ankle::readModelFile(std::string(ANKLE_SOURCE_DIR) + "/tests/data/three_body_planar.xml");
     const ankle::MultibodySystem system(model);
     bool complete = true;
     for (auto _ : state) {
-        const ankle::TreeSweep sweep = ankle::solveTreeSweep(system, model.load, model.solver);
+        const ankle::TreeSweep sweep =
+            ankle::solveTreeSweep(system, model.load, model.solver, system.start(), eigenvalues);
         complete = complete && sweep.complete();
         benchmark::DoNotOptimize(sweep.points.back().equilibrium.residual);
     }
     if (!complete) state.SkipWithError("the curve did not solve");
 }
+void BM_WholeCurveThreeBodyPlanar(benchmark::State& state) {
+    wholeCurveThreeBodyPlanar(state, ankle::EigenvalueReport::Always);
+}
 BENCHMARK(BM_WholeCurveThreeBodyPlanar)->Unit(benchmark::kMicrosecond);
+
+void BM_WholeCurveThreeBodyPlanarStudy(benchmark::State& state) {
+    wholeCurveThreeBodyPlanar(state, ankle::EigenvalueReport::WhenUndecided);
+}
+BENCHMARK(BM_WholeCurveThreeBodyPlanarStudy)->Unit(benchmark::kMicrosecond);
 
 void BM_BuildSystem(benchmark::State& state) {
     const ankle::ModelDescription& model = referenceModel();
