@@ -26,8 +26,8 @@ struct TreeEquilibrium {
     double residual = 0;
     int iterations = 0;
     bool minimised = false;  // found by minimising the energy (model/tree_rest.h), not by Newton
-    double min_eigenvalue =
-        0;  // of the stiffness's symmetric part; NaN where EigenvalueReport::WhenUndecided left it out
+    // Of the stiffness's symmetric part; NaN where EigenvalueReport::WhenUndecided left it out.
+    double min_eigenvalue = 0;
     FailureReason reason = FailureReason::None;
     std::string detail;
 };
