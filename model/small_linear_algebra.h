@@ -32,18 +32,15 @@ inline bool symmetricPartCholeskySucceeds3(const GenMatrix& K) {
     return !(x <= 0);
 }
 
-// Eigen::PartialPivLU<GenMatrix>(A).solve(b) for a 3 × 3 A: the unblocked LU with row
-// pivoting (the first largest |pivot|), the row permutation of b, then the unit-lower and
-// the upper column-oriented triangular solves, each skipping a zero right-hand side.
-inline GenVector partialPivLuSolve3(const GenMatrix& A, const GenVector& b) {
-    double lu[3][3];  // [column][row], as Eigen's column-major storage
-    for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i) lu[j][i] = A(i, j);
-    int transposition[3];
-    for (int k = 0; k < 3; ++k) {
+// Eigen's unblocked LU with row pivoting (the first largest |pivot|), in place on the
+// n × n top-left of lu ([column][row], as Eigen's column-major storage), the row
+// transpositions into `transposition`.
+template <int Max>
+inline void partialPivLuInPlace(double (&lu)[Max][Max], int n, int* transposition) {
+    for (int k = 0; k < n; ++k) {
         int pivot = k;
         double biggest = std::abs(lu[k][k]);
-        for (int i = k + 1; i < 3; ++i)
+        for (int i = k + 1; i < n; ++i)
             if (std::abs(lu[k][i]) > biggest) {
                 biggest = std::abs(lu[k][i]);
                 pivot = i;
@@ -51,22 +48,39 @@ inline GenVector partialPivLuSolve3(const GenMatrix& A, const GenVector& b) {
         transposition[k] = pivot;
         if (biggest != 0) {
             if (pivot != k)
-                for (int j = 0; j < 3; ++j) std::swap(lu[j][k], lu[j][pivot]);
-            for (int i = k + 1; i < 3; ++i) lu[k][i] /= lu[k][k];
+                for (int j = 0; j < n; ++j) std::swap(lu[j][k], lu[j][pivot]);
+            for (int i = k + 1; i < n; ++i) lu[k][i] /= lu[k][k];
         }
-        for (int j = k + 1; j < 3; ++j)
-            for (int i = k + 1; i < 3; ++i) lu[j][i] -= lu[j][k] * lu[k][i];
+        for (int j = k + 1; j < n; ++j)
+            for (int i = k + 1; i < n; ++i) lu[j][i] -= lu[j][k] * lu[k][i];
     }
-    double x[3] = {b[0], b[1], b[2]};
-    for (int k = 0; k < 3; ++k) std::swap(x[k], x[transposition[k]]);
-    for (int i = 0; i < 3; ++i)
+}
+
+// x = A⁻¹ x from partialPivLuInPlace's factors: the row permutation, then the unit-lower and
+// the upper column-oriented triangular solves, each skipping a zero right-hand side
+// (Eigen's, in one panel up to 8 rows).
+template <int Max>
+inline void partialPivLuSolveInPlace(const double (&lu)[Max][Max], const int* transposition, int n, double* x) {
+    for (int k = 0; k < n; ++k) std::swap(x[k], x[transposition[k]]);
+    for (int i = 0; i < n; ++i)
         if (x[i] != 0)
-            for (int s = i + 1; s < 3; ++s) x[s] -= x[i] * lu[i][s];
-    for (int i = 2; i >= 0; --i)
+            for (int s = i + 1; s < n; ++s) x[s] -= x[i] * lu[i][s];
+    for (int i = n - 1; i >= 0; --i)
         if (x[i] != 0) {
             x[i] /= lu[i][i];
             for (int s = 0; s < i; ++s) x[s] -= x[i] * lu[i][s];
         }
+}
+
+// Eigen::PartialPivLU<GenMatrix>(A).solve(b) for a 3 × 3 A.
+inline GenVector partialPivLuSolve3(const GenMatrix& A, const GenVector& b) {
+    double lu[3][3];
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) lu[j][i] = A(i, j);
+    int transposition[3];
+    partialPivLuInPlace(lu, 3, transposition);
+    double x[3] = {b[0], b[1], b[2]};
+    partialPivLuSolveInPlace(lu, transposition, 3, x);
     GenVector out(3);
     out << x[0], x[1], x[2];
     return out;
@@ -128,8 +142,8 @@ bool shiftedCholeskySolve4(const Matrix& A, double shift, const double* b, doubl
 
 // Eigen::PartialPivLU<Eigen::MatrixXd>: its factorisation once, then any number of solves,
 // with Eigen's bits. Up to kWrittenOut rows it is written out as partialPivLuSolve3 is
-// (Eigen's unblocked LU, which it runs below 16 rows, and its triangular solves, one panel
-// of 8); more go to Eigen itself.
+// (Eigen runs the unblocked LU below 16 rows and its triangular solves in panels of 8);
+// more go to Eigen itself.
 class SmallPartialPivLu {
 public:
     static constexpr int kWrittenOut = 8;
@@ -142,23 +156,7 @@ public:
         }
         for (int j = 0; j < n_; ++j)
             for (int i = 0; i < n_; ++i) lu_[j][i] = A(i, j);
-        for (int k = 0; k < n_; ++k) {
-            int pivot = k;
-            double biggest = std::abs(lu_[k][k]);
-            for (int i = k + 1; i < n_; ++i)
-                if (std::abs(lu_[k][i]) > biggest) {
-                    biggest = std::abs(lu_[k][i]);
-                    pivot = i;
-                }
-            transposition_[k] = pivot;
-            if (biggest != 0) {
-                if (pivot != k)
-                    for (int j = 0; j < n_; ++j) std::swap(lu_[j][k], lu_[j][pivot]);
-                for (int i = k + 1; i < n_; ++i) lu_[k][i] /= lu_[k][k];
-            }
-            for (int j = k + 1; j < n_; ++j)
-                for (int i = k + 1; i < n_; ++i) lu_[j][i] -= lu_[j][k] * lu_[k][i];
-        }
+        partialPivLuInPlace(lu_, n_, transposition_);
     }
 
     // x = A⁻¹ b for the A last computed (x resized to it).
@@ -168,15 +166,7 @@ public:
             return;
         }
         x = b;
-        for (int k = 0; k < n_; ++k) std::swap(x[k], x[transposition_[k]]);
-        for (int i = 0; i < n_; ++i)
-            if (x[i] != 0)
-                for (int s = i + 1; s < n_; ++s) x[s] -= x[i] * lu_[i][s];
-        for (int i = n_ - 1; i >= 0; --i)
-            if (x[i] != 0) {
-                x[i] /= lu_[i][i];
-                for (int s = 0; s < i; ++s) x[s] -= x[i] * lu_[i][s];
-            }
+        partialPivLuSolveInPlace(lu_, transposition_, n_, x.data());
     }
 
 private:
