@@ -60,15 +60,7 @@ MultibodyForces::MultibodyForces(const ModelDescription& model, const TreeKinema
     load_point_mm_ = projected(model, ld.point_mm);
     constant_moment_Nmm_ = kNmmPerNm * ld.constant_moment_Nm;
     constant_force_N_ = ld.constant_force_N;
-    std::size_t most = 0;
-    for (const MultibodyElement& e : elements_) {
-        work_.push_back(workFor(e));
-        most = std::max(most, e.points.size());
-    }
-    // Sized once, for the most points a path has.
-    xs_.resize(most);
-    us_.resize(most);
-    ls_.resize(most);
+    for (const MultibodyElement& e : elements_) work_.push_back(workFor(e));
 }
 
 MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e) const {
@@ -97,11 +89,14 @@ MultibodyForces::ElementWork MultibodyForces::workFor(const MultibodyElement& e)
     w.path = PathWork<3, Eigen::Dynamic>(k);
     w.grad.resize(k);
     w.K.resize(k, k);
+    w.xs.resize(e.points.size());
+    w.us.resize(e.points.size());
+    w.ls.resize(e.points.size());
     return w;
 }
 
 double MultibodyForces::measure(const MultibodyElement& e, const Configuration& c) const {
-    if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane) {
+    if (!e.isPath()) {
         const Pose& plane = c.bodies[e.points[1].body];
         return (location(e.points[0], c) - location(e.points[1], c)).dot(plane.R * e.normal_local);
     }
@@ -119,7 +114,7 @@ void MultibodyForces::measureGradient(const MultibodyElement& e, const Configura
         kinematics_.jacobian(c, p.body, x, direction, kinematics_.path(p.body), J);
         return J;
     };
-    if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane) {
+    if (!e.isPath()) {
         // m = (x_c − x_p)·n̂, n̂ turning with the plane's body.
         const Eigen::Vector3d xc = location(e.points[0], c), xp = location(e.points[1], c);
         const Eigen::Vector3d normal = c.bodies[e.points[1].body].R * e.normal_local;
@@ -147,11 +142,17 @@ void MultibodyForces::evaluate(const Configuration& c, double sweep, MultibodyLo
     const int n = kinematics_.coordinateCount();
     out.Q.setZero(n);
     if (with_stiffness) out.K.setZero(n, n);
+    // Every path's geometry first, then every law, then every path's derivatives: the
+    // elements' square roots, divisions and exponentials are independent of one another,
+    // and apart they overlap where each element's own would wait on them.
+    for (std::size_t i = 0; i < elements_.size(); ++i)
+        if (elements_[i].isPath()) measurePath(elements_[i], work_[i], c);
+    for (std::size_t i = 0; i < elements_.size(); ++i)
+        if (elements_[i].isPath()) work_[i].v = elements_[i].at(work_[i].m);
     for (std::size_t i = 0; i < elements_.size(); ++i) {
         const MultibodyElement& e = elements_[i];
-        if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane)
-            addSpherePlane(e, work_[i], c, out, with_stiffness);
-        else addPath(e, work_[i], c, out, with_stiffness);
+        if (e.isPath()) addPath(e, work_[i], c, work_[i].v, out, with_stiffness);
+        else addSpherePlane(e, work_[i], c, out, with_stiffness);
     }
 
     const Eigen::Vector3d M = (force_sweep_ ? 0.0 : kNmmPerNm * sweep) * sweep_axis_ + constant_moment_Nmm_;
@@ -194,9 +195,10 @@ void MultibodyForces::measureDerivatives(std::size_t i, const Configuration& c, 
     LawValue unit;
     unit.tension_N = 1;
     const MultibodyElement& e = elements_[i];
-    if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane)
-        addSpherePlane(e, work_[i], c, out, true, &unit);
-    else addPath(e, work_[i], c, out, true, &unit);
+    if (e.isPath()) {
+        measurePath(e, work_[i], c);
+        addPath(e, work_[i], c, unit, out, true);
+    } else addSpherePlane(e, work_[i], c, out, true, &unit);
 }
 
 void MultibodyForces::addForce(int body, const Eigen::Vector3d& x, const Eigen::Vector3d& F, const Configuration& c,
@@ -210,21 +212,21 @@ void MultibodyForces::addForce(int body, const Eigen::Vector3d& x, const Eigen::
     kinematics_.addCurvature(c, body, J_load_, -F, path, out.K);
 }
 
-void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
-                              bool with_stiffness, const LawValue* unit) const {
+void MultibodyForces::measurePath(const MultibodyElement& e, ElementWork& w, const Configuration& c) const {
     const std::size_t np = e.points.size();
     double m = 0;
-    std::vector<Eigen::Vector3d>& xs = xs_;
-    std::vector<Eigen::Vector3d>& us = us_;
-    std::vector<double>& ls = ls_;
-    for (std::size_t s = 0; s < np; ++s) xs[s] = location(e.points[s], c);
+    for (std::size_t s = 0; s < np; ++s) w.xs[s] = location(e.points[s], c);
     for (std::size_t s = 0; s + 1 < np; ++s) {
-        const Eigen::Vector3d dseg = xs[s + 1] - xs[s];
-        ls[s] = dseg.norm();
-        us[s] = dseg / ls[s];
-        m += ls[s];
+        const Eigen::Vector3d dseg = w.xs[s + 1] - w.xs[s];
+        w.ls[s] = dseg.norm();
+        w.us[s] = dseg / w.ls[s];
+        m += w.ls[s];
     }
-    const LawValue v = unit ? *unit : e.at(m);
+    w.m = m;
+}
+
+void MultibodyForces::addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, const LawValue& v,
+                              MultibodyLoads& out, bool with_stiffness) const {
     if (v.tension_N == 0 && v.stiffness_N_mm == 0) return;
     if (planar_) assembleSized<2>(e, w, c, v, out, with_stiffness);
     else assembleSized<3>(e, w, c, v, out, with_stiffness);
@@ -252,7 +254,7 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
                                    const LawValue& v, Work&& b, MultibodyLoads& out, bool with_stiffness) const {
     // m = Σ |x_{s+1} − x_s|, ∂m/∂x_s = u_{s−1} − u_s.
     const std::size_t np = e.points.size();
-    const std::vector<Eigen::Vector3d>& us = us_;
+    const std::vector<Eigen::Vector3d>& us = w.us;
     const double T = v.tension_N;
     b.grad.setZero();
     if (with_stiffness) b.K.setZero();
@@ -270,7 +272,7 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
         if (s + 1 < np) g -= us[s].head<Dim>();
         if (moves) {
             cur->setZero();
-            kinematics_.jacobian(c, body, xs_[s], false, w.columns[s], *cur);
+            kinematics_.jacobian(c, body, w.xs[s], false, w.columns[s], *cur);
             b.grad.noalias() += cur->transpose() * g;
         }
         if (with_stiffness && (moves || prev_moves)) {
@@ -283,7 +285,7 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
                 const VectorD u = us[s - 1].head<Dim>();
                 Eigen::Matrix<double, Dim, Dim> P = -u * u.transpose();
                 P.diagonal().array() += 1.0;
-                const auto PD = ((T / ls_[s - 1]) * P * b.D).eval();
+                const auto PD = ((T / w.ls[s - 1]) * P * b.D).eval();
                 b.K.noalias() += b.D.transpose() * PD;
             }
             if (moves) kinematics_.addCurvature(c, body, *cur, VectorD(T * g), w.columns[s], b.K);

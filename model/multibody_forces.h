@@ -39,6 +39,8 @@ struct MultibodyElement {
     double slack_mm = 0;
     HertzLaw hertz{};
 
+    // Measured along its points' segments (a ligament, a sphere pair), not across a plane.
+    bool isPath() const { return !(kind == ElementKind::Contact && geometry == ContactGeometry::SpherePlane); }
     LawValue at(double measure) const {
         return kind == ElementKind::Ligament ? lawAt(law, measure, slack_mm) : hertz.at(measure);
     }
@@ -112,11 +114,19 @@ private:
         Eigen::VectorXd grad;  // ∂m/∂q
         Eigen::MatrixXd K;
         PathWork<3, Eigen::Dynamic> path;  // for more coordinates than the fixed sizes
+        // The path at the configuration last measured: its points, its segments'
+        // directions and lengths, its length and the law's value there.
+        std::vector<Eigen::Vector3d> xs, us;
+        std::vector<double> ls;
+        double m = 0;
+        LawValue v;
     };
     ElementWork workFor(const MultibodyElement& e) const;
-    // `unit`: the law's value to take in place of the element's own (measureDerivatives()).
-    void addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, MultibodyLoads& out,
-                 bool with_stiffness, const LawValue* unit = nullptr) const;
+    // The path's points, segments and length at the configuration, into w.
+    void measurePath(const MultibodyElement& e, ElementWork& w, const Configuration& c) const;
+    // The path's share of Q and K from its measured geometry under the law's value v.
+    void addPath(const MultibodyElement& e, ElementWork& w, const Configuration& c, const LawValue& v,
+                 MultibodyLoads& out, bool with_stiffness) const;
     // The path's derivatives in Dim coordinates (2 in a planar model), in a workspace of its size.
     template <int Dim>
     void assembleSized(const MultibodyElement& e, ElementWork& w, const Configuration& c, const LawValue& v,
@@ -148,9 +158,6 @@ private:
     Eigen::Vector3d constant_force_N_;
     mutable std::vector<ElementWork> work_;  // per element
     mutable Matrix3X J_load_;                // 3 × n
-    // A path's points, its segments' directions and lengths.
-    mutable std::vector<Eigen::Vector3d> xs_, us_;
-    mutable std::vector<double> ls_;
 };
 
 }  // namespace ankle
