@@ -163,6 +163,24 @@ void MultibodyForces::evaluate(const Configuration& c, double sweep, MultibodyLo
     if (!constant_force_N_.isZero(0.0)) addForce(loaded_body_, loaded.p_mm, constant_force_N_, c, out, with_stiffness);
 }
 
+bool MultibodyForces::loadsHavePotential() const {
+    const auto hasPotential = [&](const Eigen::Vector3d& M) {
+        return M.isZero(0.0) || (planar_ && M.x() == 0 && M.y() == 0);
+    };
+    return (force_sweep_ || hasPotential(sweep_axis_)) && hasPotential(constant_moment_Nmm_);
+}
+
+double MultibodyForces::loadPotential(const Configuration& c, double sweep) const {
+    const Pose& loaded = c.bodies[loaded_body_];
+    double v = -constant_force_N_.dot(loaded.p_mm);
+    if (force_sweep_) v -= sweep * sweep_axis_.dot(loaded.toFixed(load_point_mm_));
+    // About z in the plane: the loaded body's rotation is the sum of its path's rotations.
+    const double M_z = (force_sweep_ ? 0.0 : kNmmPerNm * sweep) * sweep_axis_.z() + constant_moment_Nmm_.z();
+    for (int m : kinematics_.path(loaded_body_))
+        if (kinematics_.mobilities()[m].rotation) v -= M_z * c.q[m];
+    return v;
+}
+
 void MultibodyForces::sweepDerivative(const Configuration& c, MultibodyLoads& out) const {
     out.Q.setZero(kinematics_.coordinateCount());
     if (force_sweep_)

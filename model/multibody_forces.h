@@ -65,6 +65,13 @@ public:
     const Eigen::Vector3d& constantMoment() const { return constant_moment_Nmm_; }  // [N·mm]
     const Eigen::Vector3d& constantForce() const { return constant_force_N_; }      // at the loaded body's origin
 
+    // Whether the external loads have a potential: a force of fixed direction always (−F·x);
+    // a moment of fixed direction only along the plane's normal in a planar model, where
+    // the loaded body's rotations add (in 3D they do not commute).
+    bool loadsHavePotential() const;
+    // That potential [N·mm] at the configuration under the sweep's value (N·m or N).
+    double loadPotential(const Configuration& c, double sweep) const;
+
     // Q and (when asked) K at the configuration under the sweep's value (N·m or N).
     void evaluate(const Configuration& c, double sweep, MultibodyLoads& out, bool with_stiffness) const;
     // ∂Q/∂sweep at the configuration (into out.Q; out.K untouched). Q is linear in the

@@ -231,6 +231,20 @@ private:
             e.iterations += spent;
             predicted = false;
         }
+        // Newton can cycle where a law has a kink (a ligament at its slack length, whose
+        // stiffness jumps from zero), and fail from both starts. Where the loads have a
+        // potential its minimisation goes downhill from the solved point instead, and is
+        // taken only at a stable equilibrium.
+        if (!e.solved && system_.forces().loadsHavePotential()) {
+            TreeEquilibrium least =
+                minimiseTreeEnergy(system_, from, settings_, 10 * settings_.max_newton_iterations, s1);
+            if (least.solved) {
+                least.iterations += e.iterations;
+                e = std::move(least);
+                newton_.start(e.q, s1);  // the evaluation the next step's predictor starts from
+                predicted = false;
+            }
+        }
         if (e.solved) {
             newton_.release(kept_.at);
             kept_.sweep = s1;

@@ -44,13 +44,12 @@ void certifyUnloaded(const MultibodySystem& system, const Eigen::VectorXd& q, Tr
     e.min_eigenvalue = 0;  // nothing is loaded, so nothing is stiff
 }
 
-// The total potential energy at no sweep load [N·mm]: the elements' and the constant
-// force's at the loaded body's origin.
-double potentialEnergy(const MultibodySystem& system, const Configuration& c) {
+// The total potential energy under the sweep's value [N·mm]: the elements' and the loads'.
+double potentialEnergy(const MultibodySystem& system, const Configuration& c, double sweep) {
     const MultibodyForces& forces = system.forces();
     double v = 0;
     for (const MultibodyElement& e : forces.elements()) v += e.at(forces.measure(e, c)).energy_Nmm;
-    return v - forces.constantForce().dot(c.bodies[forces.loadedBody()].p_mm);
+    return v + forces.loadPotential(c, sweep);
 }
 
 // A descent direction's floor per kind of coordinate, so that a direction where nothing
@@ -67,7 +66,7 @@ Eigen::VectorXd stiffnessFloor(const MultibodySystem& system) {
 }  // namespace
 
 TreeEquilibrium minimiseTreeEnergy(const MultibodySystem& system, const Eigen::VectorXd& q0,
-                                   const SolverSettings& settings, int max_iterations) {
+                                   const SolverSettings& settings, int max_iterations, double sweep) {
     TreeEquilibrium e;
     const std::vector<int>& free = system.freeCoordinates();
     const Eigen::VectorXd floor = stiffnessFloor(system);
@@ -75,7 +74,7 @@ TreeEquilibrium minimiseTreeEnergy(const MultibodySystem& system, const Eigen::V
     Eigen::MatrixXd K, trial_K;
     Configuration c, trial_c;
     system.configure(q, c);
-    system.freeLoads(c, 0.0, Q, K, true);
+    system.freeLoads(c, sweep, Q, K, true);
     for (int it = 0;; ++it) {
         e.iterations = it;
         if (!Q.allFinite() || !K.allFinite()) {
@@ -100,7 +99,7 @@ TreeEquilibrium minimiseTreeEnergy(const MultibodySystem& system, const Eigen::V
         const double scale = std::max(1.0, eig.eigenvalues().cwiseAbs().maxCoeff());
         const Eigen::VectorXd magnitude = eig.eigenvalues().cwiseAbs().cwiseMax(1e-12 * scale);
         const Eigen::MatrixXd positive = eig.eigenvectors() * magnitude.asDiagonal() * eig.eigenvectors().transpose();
-        const double v0 = potentialEnergy(system, c);
+        const double v0 = potentialEnergy(system, c, sweep);
         const double q2 = Q.squaredNorm();
         bool taken = false;
         for (double mu = 0; mu <= 1e6 && !taken; mu = mu == 0 ? 1e-6 : 100 * mu) {
@@ -113,12 +112,12 @@ TreeEquilibrium minimiseTreeEnergy(const MultibodySystem& system, const Eigen::V
                 trial_q = q;
                 for (std::size_t i = 0; i < free.size(); ++i) trial_q[free[i]] += a * d[static_cast<Eigen::Index>(i)];
                 system.configure(trial_q, trial_c);
-                const double v = potentialEnergy(system, trial_c);
+                const double v = potentialEnergy(system, trial_c, sweep);
                 if (!std::isfinite(v)) continue;
                 const bool lower = v <= v0 + 1e-4 * a * slope;
                 const bool at_roundoff = v <= v0 + 1e-12 * std::abs(v0);
                 if (!lower && !at_roundoff) continue;
-                system.freeLoads(trial_c, 0.0, trial_Q, trial_K, true);
+                system.freeLoads(trial_c, sweep, trial_Q, trial_K, true);
                 if (!lower && !(trial_Q.squaredNorm() < q2)) continue;
                 q.swap(trial_q);
                 std::swap(c, trial_c);

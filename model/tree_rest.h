@@ -32,9 +32,10 @@ struct TreeRest {
 TreeRest solveTreeRest(const MultibodySystem& system, const SolverSettings& settings, const Eigen::VectorXd& reference,
                        const Eigen::VectorXd& from);
 
-// The minimum of the total potential energy at no sweep load from q0, in the free
-// coordinates: solved where it ends at a stable equilibrium.
+// The minimum of the total potential energy under the sweep's value from q0, in the free
+// coordinates, where the loads have a potential (MultibodyForces::loadsHavePotential):
+// solved where it ends at a stable equilibrium.
 TreeEquilibrium minimiseTreeEnergy(const MultibodySystem& system, const Eigen::VectorXd& q0,
-                                   const SolverSettings& settings, int max_iterations);
+                                   const SolverSettings& settings, int max_iterations, double sweep = 0);
 
 }  // namespace ankle

@@ -14,6 +14,7 @@
 #include "model/load_sweep.h"
 #include "model/multibody_statics.h"
 #include "model/pose_angles.h"
+#include "model/tree_rest.h"
 #include "support/split_calcaneus.h"
 #include "xml/model_reader.h"
 #include "xml/model_writer.h"
@@ -231,6 +232,100 @@ TEST(Multibody, SweepDerivativeIsTheChangeOfTheForcesPerSweep) {
         system.freeSweepDerivative(c, dQ);
         ASSERT_GT(dQ.norm(), 0.0) << (force ? "force" : "moment");
         EXPECT_LT((Q1 - Q0 - 2.5 * dQ).norm(), 1e-9 * Q1.norm()) << (force ? "force" : "moment");
+    }
+}
+
+double totalEnergy(const MultibodySystem& system, const Eigen::VectorXd& q, double sweep) {
+    Configuration c;
+    system.configure(q, c);
+    return elasticEnergy(system, q) + system.forces().loadPotential(c, sweep);
+}
+
+ModelDescription spatialTree();
+
+// The loads' potential is minus their work: Q = −d(E + V)/dq with every load on, for a
+// moment about the plane's normal and for a force in the plane, each with a constant
+// moment and force, and for a force in space. A moment in space has none.
+TEST(Multibody, LoadPotentialIsTheLoadsWorkNegated) {
+    std::vector<ModelDescription> models;
+    for (const bool force : {false, true}) {
+        ModelDescription m = threeBodyPlanar();
+        m.load.force_sweep = force;
+        m.load.point_mm = {10, -30, 0};
+        m.load.sweep_axis = force ? Eigen::Vector3d(0.6, -0.8, 0) : Eigen::Vector3d::UnitZ();
+        m.load.constant_force_N = {2, -3, 0};
+        m.load.constant_moment_Nm = {0, 0, 0.4};
+        models.push_back(m);
+    }
+    ModelDescription spatial = spatialTree();
+    EXPECT_FALSE(MultibodySystem(spatial).forces().loadsHavePotential());
+    spatial.load.force_sweep = true;
+    spatial.load.point_mm = {4, -30, 6};
+    spatial.load.sweep_axis = Eigen::Vector3d(0.3, -0.9, 0.3).normalized();
+    models.push_back(spatial);
+    for (const ModelDescription& m : models) {
+        const MultibodySystem system(m);
+        ASSERT_TRUE(system.forces().loadsHavePotential()) << m.name;
+        const Eigen::VectorXd q = someConfiguration(system.kinematics().coordinateCount());
+        Configuration c;
+        system.configure(q, c);
+        MultibodyLoads at;
+        system.forces().evaluate(c, 2.5, at, false);
+        const double h = 1e-6;
+        for (int j = 0; j < q.size(); ++j) {
+            Eigen::VectorXd qp = q, qm = q;
+            qp[j] += h;
+            qm[j] -= h;
+            const double dV = (totalEnergy(system, qp, 2.5) - totalEnergy(system, qm, 2.5)) / (2 * h);
+            EXPECT_NEAR(at.Q[j], -dV, 1e-6 * at.Q.cwiseAbs().maxCoeff()) << m.name << " coordinate " << j;
+        }
+    }
+}
+
+ModelDescription slackAtRest() {
+    return readModelFile(std::string(ANKLE_SOURCE_DIR) + "/tests/data/subtalar_slack_at_rest.xml");
+}
+
+// Under a load, the energy's minimisation from the rest, where ligaments sit at their
+// slack length and the stiffness is zero, reaches the equilibrium Newton reaches from the
+// next load step's, on the stiff side of the kink.
+TEST(Multibody, LoadedEnergyMinimumIsNewtonsEquilibrium) {
+    const ModelDescription m = slackAtRest();
+    const MultibodySystem system(m);
+    const TreeSweep sweep = solveTreeSweep(system, m.load, m.solver);
+    ASSERT_TRUE(sweep.rest.solved);
+    for (const double sweep_Nm : {-0.2, 0.2}) {
+        const TreeEquilibrium least = minimiseTreeEnergy(system, sweep.rest.q, m.solver, 500, sweep_Nm);
+        ASSERT_TRUE(least.solved) << sweep_Nm;
+        EXPECT_TRUE(least.minimised);
+        EXPECT_LT(least.residual, m.solver.tolerance);
+        // The sweep's point at twice the moment, a step further out.
+        const auto beyond = std::find_if(sweep.points.begin(), sweep.points.end(), [&](const TreeSweepPoint& p) {
+            return std::abs(p.sweep - 2 * sweep_Nm) < 1e-9;
+        });
+        ASSERT_NE(beyond, sweep.points.end());
+        ASSERT_TRUE(beyond->equilibrium.solved);
+        const TreeEquilibrium newton = solveTree(system, beyond->equilibrium.q, sweep_Nm, m.solver, 500);
+        ASSERT_TRUE(newton.solved) << sweep_Nm;
+        EXPECT_LT((least.q - newton.q).cwiseAbs().maxCoeff(), 1e-7) << sweep_Nm;
+    }
+}
+
+// Where Newton cycles across that kink from both of its starts, the sweep goes on by the
+// energy's minimisation: every point solved, each an equilibrium, the calcaneus turned
+// further by each larger moment.
+TEST(Multibody, SweepAcrossASlackLengthKinkSolves) {
+    const ModelDescription m = slackAtRest();
+    const MultibodySystem system(m);
+    const TreeSweep sweep = solveTreeSweep(system, m.load, m.solver);
+    ASSERT_TRUE(sweep.complete());
+    Configuration c;
+    double last = -1e9;
+    for (const TreeSweepPoint& p : sweep.points) {
+        EXPECT_LT(p.equilibrium.residual, m.solver.tolerance) << p.sweep;
+        system.configure(p.equilibrium.q, c);
+        EXPECT_GT(system.response(c), last) << p.sweep;
+        last = system.response(c);
     }
 }
 

@@ -222,8 +222,9 @@ std::string summarySection(const StudyDescription& study, const StudySummary& su
            << fixed(ours, 1)
            << " %). The model takes the general statics: the rest by the two-body path's neutral-zone rest rule in "
               "the free coordinates where no ligament need be taut, else Newton from the reference pose backed by a "
-              "minimisation of the energy (model/tree_rest.h); the load steps by Newton with halved steps where a "
-              "step fails, to a residual below "
+              "minimisation of the energy (model/tree_rest.h); the load steps by Newton, backed where the loads "
+              "have a potential (a force, or a moment in the plane) by a minimisation of the energy under the "
+              "step's load, with halved steps where a step fails, to a residual below "
            << param(study.base.solver.tolerance)
            << ", with no Assembler or Ipopt fallback: a candidate whose rest or load step is not reached is "
               "rejected, and the Rejections section says where and why.\n\n";
