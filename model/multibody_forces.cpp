@@ -301,10 +301,16 @@ void MultibodyForces::assemblePath(const MultibodyElement& e, const ElementWork&
                 else if (!prev_moves) b.D = *cur;
                 else b.D = *cur - *prev;
                 const VectorD u = us[s - 1].head<Dim>();
-                Eigen::Matrix<double, Dim, Dim> P = -u * u.transpose();
-                P.diagonal().array() += 1.0;
-                const auto PD = ((T / w.ls[s - 1]) * P * b.D).eval();
-                b.K.noalias() += b.D.transpose() * PD;
+                if constexpr (Dim == 2) {
+                    // In the plane I − u uᵀ = n nᵀ with n ⟂ u: a rank-one term.
+                    const auto nD = (b.D.transpose() * Eigen::Vector2d(-u.y(), u.x())).eval();
+                    b.K.noalias() += ((T / w.ls[s - 1]) * nD) * nD.transpose();
+                } else {
+                    Eigen::Matrix<double, Dim, Dim> P = -u * u.transpose();
+                    P.diagonal().array() += 1.0;
+                    const auto PD = ((T / w.ls[s - 1]) * P * b.D).eval();
+                    b.K.noalias() += b.D.transpose() * PD;
+                }
             }
             if (moves) kinematics_.addCurvature(c, body, *cur, VectorD(T * g), w.columns[s], b.K);
         }
