@@ -44,6 +44,17 @@ void certifyUnloaded(const MultibodySystem& system, const Eigen::VectorXd& q, Tr
     e.min_eigenvalue = 0;  // nothing is loaded, so nothing is stiff
 }
 
+// The residual at q [N + N·mm], and the stability of its stiffness into e.
+double loadsAt(const MultibodySystem& system, const Eigen::VectorXd& q, TreeEquilibrium& e) {
+    Configuration c;
+    system.configure(q, c);
+    Eigen::VectorXd Q;
+    Eigen::MatrixXd K;
+    system.freeLoads(c, 0.0, Q, K, true);
+    judgeStability(K, e);
+    return residualNorm(Q);
+}
+
 // The total potential energy under the sweep's value [N·mm]: the elements' and the loads'.
 double potentialEnergy(const MultibodySystem& system, const Configuration& c, double sweep) {
     const MultibodyForces& forces = system.forces();
@@ -169,6 +180,21 @@ TreeRest solveTreeRest(const MultibodySystem& system, const SolverSettings& sett
         out.equilibrium = least.solved ? std::move(least) : std::move(newton);
     } else {
         out.equilibrium = std::move(newton);
+    }
+    // Where a subtree is loaded by nothing at the rest (its ligaments slack, its contacts
+    // open) while the rest of the tree is, it may take any configuration that keeps them
+    // so: the rest rule picks one in those bodies' coordinates alone.
+    if (out.equilibrium.solved && load_free) {
+        const ZoneScope scope = unloadedSubtrees(system, out.equilibrium.q, settings.tolerance);
+        if (!scope.coordinates.empty()) {
+            TreeZone sub = treeNeutralZone(system, reference, out.equilibrium.q, scope);
+            if (sub.exists) {
+                out.equilibrium.q = sub.rest;
+                out.equilibrium.residual = loadsAt(system, sub.rest, out.equilibrium);
+                out.zone = std::move(sub);
+                return out;
+            }
+        }
     }
     const TreeZone zone = treePointZone(system, out.equilibrium.q);
     out.zone.ranges = zone.ranges;

@@ -19,11 +19,12 @@ class TreeZoneBarrier {
 public:
     enum class Goal { PhaseOne, Coordinate, Distance, Response };
 
-    TreeZoneBarrier(const MultibodySystem& system, const Eigen::VectorXd& reference)
-        : system_(system), forces_(system.forces()), free_(system.freeCoordinates()) {
+    TreeZoneBarrier(const MultibodySystem& system, const Eigen::VectorXd& reference, const ZoneScope& scope)
+        : system_(system), forces_(system.forces()), free_(scope.coordinates), elements_(scope.elements) {
         Configuration c;
         system.configure(reference, c);
-        for (const MultibodyElement& e : forces_.elements()) {
+        for (const int i : elements_) {
+            const MultibodyElement& e = forces_.elements()[i];
             // A ligament's path is taut above its slack; a contact touches where its
             // penetration is positive, which is linear in the measure (model/force_laws.h).
             Limit l{1, e.slack_mm};
@@ -47,6 +48,13 @@ public:
         double m = -INFINITY;
         for (std::size_t i = 0; i < limits_.size(); ++i) m = std::max(m, h(i, c));
         return m;
+    }
+
+    // The rest rule's sum of squared displacements at q [mm²].
+    double distance(const Eigen::VectorXd& q) const {
+        Configuration c;
+        system_.configure(q, c);
+        return goal(q, c, 0, Goal::Distance);
     }
 
     void setGoal(Goal goal, int coordinate = 0, double sign = 1) {
@@ -80,7 +88,7 @@ private:
     static constexpr double kFar = 1e4;
 
     double h(std::size_t i, const Configuration& c) const {
-        return limits_[i].sign * (forces_.measure(forces_.elements()[i], c) - limits_[i].limit_mm);
+        return limits_[i].sign * (forces_.measure(forces_.elements()[elements_[i]], c) - limits_[i].limit_mm);
     }
 
     int unknowns() const { return dofs() + (phaseOne() ? 1 : 0); }
@@ -104,8 +112,9 @@ private:
         return out;
     }
 
-    double goal(const Eigen::VectorXd& q, const Configuration& c, double s) const {
-        switch (goal_) {
+    double goal(const Eigen::VectorXd& q, const Configuration& c, double s) const { return goal(q, c, s, goal_); }
+    double goal(const Eigen::VectorXd& q, const Configuration& c, double s, Goal which) const {
+        switch (which) {
             case Goal::PhaseOne: return s;
             case Goal::Coordinate: return sign_ * q[free_[coordinate_]];
             case Goal::Distance: {
@@ -183,7 +192,7 @@ private:
             if (!g) continue;
             // ∇h = sign ∇m = −sign Q_unit; −log a has gradient ∇h/a and Hessian
             // ∇h∇hᵀ/a² + ∇²h/a.
-            forces_.measureDerivatives(i, c, unit_);
+            forces_.measureDerivatives(elements_[i], c, unit_);
             const double sign = limits_[i].sign, inv_a = 1 / a;
             for (int k = 0; k < m; ++k) dh[k] = -sign * unit_.Q[free_[k]];
             addFreeHessian(unit_.K, sign * inv_a, *H);
@@ -213,7 +222,8 @@ private:
 
     const MultibodySystem& system_;
     const MultibodyForces& forces_;
-    const std::vector<int>& free_;
+    const std::vector<int> free_;      // the coordinates that vary
+    const std::vector<int> elements_;  // indices into forces_.elements(); limits_ per entry
     std::vector<Limit> limits_;
     std::vector<MovingPoint> moving_;
     Goal goal_ = Goal::PhaseOne;
@@ -252,9 +262,13 @@ TreeResponseRange responseRange(const MultibodySystem& system, TreeZoneBarrier& 
     return r;
 }
 
-TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
+// Two rest rule ends closer than this [mm², relative above 1 mm²] are one minimum.
+constexpr double kRestGap_mm2 = 1e-8;
+
+TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from,
+               const ZoneScope& scope) {
     TreeZone zone = treePointZone(system, from);
-    TreeZoneBarrier barrier(system, reference);
+    TreeZoneBarrier barrier(system, reference, scope);
     const int m = barrier.constraints();
     if (m == 0) return zone;
 
@@ -275,27 +289,44 @@ TreeZone bound(const MultibodySystem& system, const Eigen::VectorXd& reference, 
 
     zone.exists = true;
     zone.rest = interior;
-    const std::vector<int>& free = system.freeCoordinates();
+    const std::vector<int>& free = scope.coordinates;
+    std::vector<Eigen::VectorXd> starts = {interior};  // the rest rule's, below
     for (int k = 0; k < barrier.dofs(); ++k) {
         ZoneRange& r = zone.ranges[free[k]];
         for (const double sign : {1.0, -1.0}) {
             Eigen::VectorXd q = interior;
             barrier.setGoal(TreeZoneBarrier::Goal::Coordinate, k, sign);
-            if (!followPath(barrier, q, m / 1.0, 1e-8, zone.newton_steps)) zone.bounded = false;
+            if (followPath(barrier, q, m / 1.0, 1e-8, zone.newton_steps)) starts.push_back(q);
+            else zone.bounded = false;
             (sign > 0 ? r.lo : r.hi) = system.coordinateValue(q, free[k]);
         }
     }
-    // The rest rule: the reference if it is in Z, else the configuration of Z nearest it.
-    if (barrier.maxLimit(reference) <= 0) {
-        zone.rest = reference;
+    // The rest rule: the reference if it is in Z, else the configuration of Z nearest it;
+    // the coordinates outside the scope stay where `from` has them.
+    Eigen::VectorXd in_scope = from;
+    for (const int k : free) in_scope[k] = reference[k];
+    if (barrier.maxLimit(in_scope) <= 0) {
+        zone.rest = in_scope;
     } else {
-        Eigen::VectorXd q = interior;
+        // Z need not be convex, and the distance may then have several local minima: a path
+        // from the interior and one from each coordinate's end, the nearest of their ends
+        // taken. Another start's end replaces the first only where it is nearer by more than
+        // the paths' gap, so that ends at one minimum do not trade places by roundoff.
         barrier.setGoal(TreeZoneBarrier::Goal::Distance);
-        if (followPath(barrier, q, m / 1.0, 1e-11, zone.newton_steps)) zone.rest = q;
-        else zone.bounded = false;
+        double best = INFINITY;
+        for (const Eigen::VectorXd& start : starts) {
+            Eigen::VectorXd q = start;
+            if (!followPath(barrier, q, m / 1.0, 1e-11, zone.newton_steps)) continue;
+            const double d = barrier.distance(q);
+            if (!std::isfinite(best) || d < best - kRestGap_mm2 * (1 + best)) {
+                best = d;
+                zone.rest = q;
+            }
+        }
+        if (!std::isfinite(best)) zone.bounded = false;
     }
     zone.response = responseRange(system, barrier, interior, zone.rest, zone.newton_steps);
-    // The held coordinates' ranges are their values.
+    // The held coordinates' ranges, and those outside the scope, are their values.
     for (int i = 0; i < system.kinematics().coordinateCount(); ++i)
         if (std::find(free.begin(), free.end(), i) == free.end())
             zone.ranges[i].lo = zone.ranges[i].hi = system.coordinateValue(zone.rest, i);
@@ -320,13 +351,86 @@ TreeZone treePointZone(const MultibodySystem& system, const Eigen::VectorXd& q) 
     return z;
 }
 
+ZoneScope unloadedSubtrees(const MultibodySystem& system, const Eigen::VectorXd& q, double tolerance_N) {
+    const TreeKinematics& kin = system.kinematics();
+    const MultibodyForces& forces = system.forces();
+    Configuration c;
+    system.configure(q, c);
+    std::vector<bool> unloaded;
+    for (const MultibodyElement& e : forces.elements())
+        unloaded.push_back(std::abs(e.at(forces.measure(e, c)).tension_N) < tolerance_N);
+    if (std::find(unloaded.begin(), unloaded.end(), true) == unloaded.end()) return {};
+    const bool constant_load = !forces.constantMoment().isZero(0.0) || !forces.constantForce().isZero(0.0);
+    const auto prefix = [](const std::vector<int>& a, const std::vector<int>& b) {
+        return a.size() <= b.size() && std::equal(a.begin(), a.end(), b.begin());
+    };
+    // Bodies outermost first: a subtree is taken whole, and none inside one taken.
+    std::vector<int> order;
+    for (int b = 0; b < kin.bodyCount(); ++b)
+        if (!kin.path(b).empty()) order.push_back(b);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return kin.path(a).size() < kin.path(b).size(); });
+    ZoneScope scope;
+    std::vector<bool> taken(kin.bodyCount(), false);
+    for (const int b : order) {
+        if (taken[b]) continue;
+        const std::vector<int>& root = kin.path(b);
+        // The subtree's own coordinates: those of b's joint (the last of its path) and beyond.
+        const int joint = kin.mobilities()[root.back()].joint;
+        std::size_t own = root.size();
+        while (own > 0 && kin.mobilities()[root[own - 1]].joint == joint) --own;
+        std::vector<bool> inside(kin.bodyCount(), false);
+        for (int d = 0; d < kin.bodyCount(); ++d) inside[d] = !kin.path(d).empty() && prefix(root, kin.path(d));
+        if (constant_load && inside[forces.loadedBody()]) continue;
+        std::vector<int> elements;
+        bool free_of_load = true;
+        for (std::size_t i = 0; i < forces.elements().size(); ++i) {
+            bool touches = false;
+            for (const BodyPoint& p : forces.elements()[i].points) touches = touches || inside[p.body];
+            if (!touches) continue;
+            free_of_load = free_of_load && unloaded[i];
+            elements.push_back(static_cast<int>(i));
+        }
+        if (!free_of_load) continue;
+        std::vector<int> coordinates;
+        for (int d = 0; d < kin.bodyCount(); ++d) {
+            if (!inside[d]) continue;
+            taken[d] = true;
+            const std::vector<int>& path = kin.path(d);
+            for (std::size_t k = own; k < path.size(); ++k) coordinates.push_back(path[k]);
+        }
+        for (const int m : system.freeCoordinates())
+            if (std::find(coordinates.begin(), coordinates.end(), m) != coordinates.end() &&
+                std::find(scope.coordinates.begin(), scope.coordinates.end(), m) == scope.coordinates.end())
+                scope.coordinates.push_back(m);
+        for (const int i : elements)
+            if (std::find(scope.elements.begin(), scope.elements.end(), i) == scope.elements.end())
+                scope.elements.push_back(i);
+    }
+    std::sort(scope.coordinates.begin(), scope.coordinates.end());
+    std::sort(scope.elements.begin(), scope.elements.end());
+    if (scope.coordinates.empty()) scope.elements.clear();
+    return scope;
+}
+
+ZoneScope wholeModel(const MultibodySystem& system) {
+    ZoneScope scope;
+    scope.coordinates = system.freeCoordinates();
+    for (int i = 0; i < static_cast<int>(system.forces().elements().size()); ++i) scope.elements.push_back(i);
+    return scope;
+}
+
 double treeZoneMaxLimit(const MultibodySystem& system, const Eigen::VectorXd& q) {
-    return TreeZoneBarrier(system, q).maxLimit(q);
+    return TreeZoneBarrier(system, q, wholeModel(system)).maxLimit(q);
 }
 
 TreeZone treeNeutralZone(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from) {
+    return treeNeutralZone(system, reference, from, wholeModel(system));
+}
+
+TreeZone treeNeutralZone(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from,
+                         const ZoneScope& scope) {
     const auto t0 = std::chrono::steady_clock::now();
-    TreeZone zone = bound(system, reference, from);
+    TreeZone zone = bound(system, reference, from, scope);
     zone.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return zone;
 }

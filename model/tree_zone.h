@@ -51,6 +51,23 @@ struct TreeZone {
     double seconds = 0;    // time spent bounding it
 };
 
+// Where a zone is sought: the coordinates that vary over it (the others stay where the
+// start has them) and the elements whose limits bound it.
+struct ZoneScope {
+    std::vector<int> coordinates;  // ascending, free ones only
+    std::vector<int> elements;     // indices into MultibodyForces::elements(), ascending
+};
+
+// The whole model: every free coordinate, every element.
+ZoneScope wholeModel(const MultibodySystem& system);
+
+// The subtrees of bodies that nothing loads at q: every element with a point on one of
+// their bodies carries less than the tolerance [N], and no constant load acts on them. At
+// an equilibrium where the rest of the tree is loaded, each configuration of theirs that
+// keeps those elements within their limits is an equilibrium too: the no-load zone of
+// those bodies alone. Their free coordinates and those elements; empty where there is none.
+ZoneScope unloadedSubtrees(const MultibodySystem& system, const Eigen::VectorXd& q, double tolerance_N);
+
 // A rest that is a unique point: every range zero-width at q.
 TreeZone treePointZone(const MultibodySystem& system, const Eigen::VectorXd& q);
 
@@ -61,5 +78,8 @@ double treeZoneMaxLimit(const MultibodySystem& system, const Eigen::VectorXd& q)
 // configuration nearest `reference` (both with the held coordinates at their values);
 // else a point zone at `from` with `exists` false.
 TreeZone treeNeutralZone(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from);
+// The same over the scope's coordinates and elements alone, the others where `from` has them.
+TreeZone treeNeutralZone(const MultibodySystem& system, const Eigen::VectorXd& reference, const Eigen::VectorXd& from,
+                         const ZoneScope& scope);
 
 }  // namespace ankle

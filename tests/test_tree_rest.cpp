@@ -2,13 +2,17 @@
 // that is a known box gives its ranges, the response's range and the rest rule's pose in
 // closed form, the sweep starts each chain from the zone's end in its load's direction
 // (the closed-form contact there), a rotation's zone gives its angle's range, an
-// unloaded reference is certified where it is, the strain-free knee solves at every load
-// step, and the rest does not depend on where its solvers start.
+// unloaded reference is certified where it is, the rest rule on a zone that is not convex
+// takes the nearest of its local minima, a subtree nothing loads takes the rest rule in its
+// own coordinates, the strain-free knee solves at every load step, and the rest does
+// not depend on where its solvers start.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
 
 #include "model/force_laws.h"
 #include "model/multibody_statics.h"
@@ -166,6 +170,106 @@ TEST(TreeRest, TheBoxRestIsTheSameFromAnyStart) {
     const TreeRest b = solveTreeRest(system, model.solver, system.start(), from);
     ASSERT_TRUE(a.equilibrium.solved && b.equilibrium.solved);
     EXPECT_LT((a.equilibrium.q - b.equilibrium.q).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// The box of kBoxModel carried by a body of its own: the carrier, its joint held, hangs
+// from a prestrained ligament, so that no configuration leaves every element slack and
+// the model as a whole has no neutral zone. Nothing loads the slider in its box, though:
+// the slider's zone is the box, in the carrier's frame, which is the fixed one.
+const char* const kCarriedBoxModel = R"(<?xml version="1.0"?>
+<ankle_model name="carried box" version="1">
+  <units length="mm" force="N" moment="N*m" modulus="MPa"/>
+  <bodies>
+    <body name="ground" fixed="true"/>
+    <body name="carrier"/>
+    <body name="slider"/>
+  </bodies>
+  <joint name="hang" type="planar" parent="ground" child="carrier"/>
+  <joint name="slide" type="planar" parent="carrier" child="slider"/>
+  <ligaments>
+    <ligament name="hanger" A="10" B="40" slack_length="90">
+      <origin body="ground" x="0" y="100" z="0"/>
+      <insertion body="carrier" x="0" y="0" z="0"/>
+    </ligament>
+  </ligaments>
+  <contacts>
+    <contact name="left">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="carrier" x="4" y="0" z="0" normal_x="1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="right">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="carrier" x="16" y="0" z="0" normal_x="-1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="bottom">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="carrier" x="0" y="-3" z="0" normal_x="0" normal_y="1" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+    <contact name="top">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <plane body="carrier" x="0" y="3" z="0" normal_x="0" normal_y="-1" normal_z="0" E="30" nu="0.4"/>
+    </contact>
+  </contacts>
+  <load body="slider" force_min="-10" force_max="10" steps="5" axis_x="0" axis_y="1" axis_z="0">
+    <hold coordinate="hang.theta" value="0"/>
+    <hold coordinate="hang.x" value="0"/>
+    <hold coordinate="hang.y" value="0"/>
+    <hold coordinate="slide.theta" value="0"/>
+  </load>
+</ankle_model>
+)";
+
+// The rest rule in the unloaded slider's coordinates alone: the box's point nearest the
+// reference, (5, 0), from a start outside the box and from one inside it, where Newton
+// alone would stay (nothing is loaded there).
+TEST(TreeRest, AnUnloadedSubtreeTakesTheRestRuleInItsCoordinates) {
+    const ModelDescription model = readModelString(kCarriedBoxModel, "carried box");
+    const MultibodySystem system(model);
+    Eigen::VectorXd inside = system.start();
+    inside[4] = 9;
+    inside[5] = 1;
+    for (const Eigen::VectorXd& from : {system.start(), inside}) {
+        const TreeRest rest = solveTreeRest(system, model.solver, system.start(), from);
+        ASSERT_TRUE(rest.equilibrium.solved);
+        ASSERT_TRUE(rest.zone.exists);
+        EXPECT_NEAR(rangeOf(rest.zone, "slide.x_mm").lo, 5, 1e-6);
+        EXPECT_NEAR(rangeOf(rest.zone, "slide.x_mm").hi, 15, 1e-6);
+        EXPECT_NEAR(rangeOf(rest.zone, "slide.y_mm").lo, -2, 1e-6);
+        EXPECT_NEAR(rangeOf(rest.zone, "slide.y_mm").hi, 2, 1e-6);
+        EXPECT_EQ(rangeOf(rest.zone, "hang.x_mm").lo, rangeOf(rest.zone, "hang.x_mm").hi);
+        const Eigen::VectorXd& q = rest.equilibrium.q;
+        EXPECT_NEAR(system.coordinateValue(q, 4), 5, 1e-6) << "from " << from.transpose();
+        EXPECT_NEAR(system.coordinateValue(q, 5), 0, 1e-6) << "from " << from.transpose();
+        EXPECT_LT(rest.equilibrium.residual, 1e-8);
+    }
+}
+
+// kBoxModel with a fixed sphere of radius 2.5 mm at (7, -1.5) that the slider's sphere
+// (radius 1) must clear: the zone is the box less a disk of radius 3.5 about it, which is
+// not convex. Of the box's left side (x = 5) the disk leaves y ≥ -1.5 + √(3.5² − 2²)
+// free, and the configuration nearest the reference (the origin) is there, at its end;
+// the distance has other local minima, along the disk's arc and the box's sides.
+std::string notchedBox() {
+    std::string xml = kBoxModel;
+    const std::string contacts = "<contacts>";
+    xml.insert(xml.find(contacts) + contacts.size(), R"(
+    <contact name="notch">
+      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
+      <convex body="ground" x="7" y="-1.5" z="0" radius="2.5" E="30" nu="0.4"/>
+    </contact>)");
+    return xml;
+}
+
+// From the interior point phase I finds, the distance's path ends elsewhere; from one of
+// the coordinates' ends it ends at the rest.
+TEST(TreeRest, TheRestRuleTakesTheNearestOfTheLocalMinima) {
+    const ModelDescription model = readModelString(notchedBox(), "notched box");
+    const MultibodySystem system(model);
+    const TreeRest rest = solveTreeRest(system, model.solver, system.start(), system.start());
+    ASSERT_TRUE(rest.equilibrium.solved);
+    ASSERT_TRUE(rest.zone.exists);
+    EXPECT_NEAR(system.coordinateValue(rest.equilibrium.q, 1), 5, 1e-5);
+    EXPECT_NEAR(system.coordinateValue(rest.equilibrium.q, 2), -1.5 + std::sqrt(3.5 * 3.5 - 4), 1e-5);
 }
 
 TEST(TreeRest, TheStrainFreeKneeSolvesAtEveryStep) {
