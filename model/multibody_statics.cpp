@@ -250,6 +250,7 @@ private:
             kept_.sweep = s1;
             kept_.valid = true;
             std::swap(kept_.origin_tangent, tangent_);
+            kept_.origin_q = from;
             kept_.origin_sweep = s0;
             kept_.has_origin = predicted;
         }
@@ -257,13 +258,13 @@ private:
     }
 
     // Newton's start at s1, predicted from the solved point (from, s0): the Newton step
-    // there with s0's stiffness, plus the tangent dq/ds = K⁻¹ ∂Q/∂s times the step, plus
-    // the curvature the tangent at the point before it gives, ½ (dt/ds) Δs², where that
-    // one's prediction was taken. No evaluation at s1 is needed for it: Q is linear in the
-    // sweep. Taken only where it lowers the residual below Q(from, s1)'s, since near a
-    // slack rest K is positive but tiny and its step shoots far off. The equilibrium
-    // Newton reaches is the model's either way; from nearer it, in fewer iterations.
-    // Whether the prediction was taken.
+    // there with s0's stiffness, plus the step along the tangent dq/ds = K⁻¹ ∂Q/∂s, or,
+    // where the point before it was reached from its prediction too, along the cubic
+    // through both points with both tangents. No evaluation at s1 is needed for it: Q is
+    // linear in the sweep. Taken only where it lowers the residual below Q(from, s1)'s,
+    // since near a slack rest K is positive but tiny and its step shoots far off. The
+    // equilibrium Newton reaches is the model's either way; from nearer it, in fewer
+    // iterations. Whether the prediction was taken.
     bool startPredicted(const Eigen::VectorXd& from, double s0, double s1) {
         if (!(kept_.valid && kept_.sweep == s0 && sameBits(kept_.at.c.q, from))) {
             newton_.start(from, s0);
@@ -281,7 +282,19 @@ private:
             lu_.solve(dQ_, tangent_);
             lu_.solve(at.Q, du_);
             du_ += h * tangent_;
-            if (kept_.has_origin) du_ += (0.5 * h * h / (s0 - kept_.origin_sweep)) * (tangent_ - kept_.origin_tangent);
+            if (kept_.has_origin) {
+                // The cubic through both points with both tangents (Hermite), extrapolated.
+                const double d = s0 - kept_.origin_sweep, t = 1 + h / d;
+                const double h00 = (2 * t - 3) * t * t + 1, h10 = ((t - 2) * t + 1) * t;
+                const double h01 = (3 - 2 * t) * t * t, h11 = (t - 1) * t * t;
+                const std::vector<int>& free = system_.freeCoordinates();
+                for (std::size_t i = 0; i < free.size(); ++i) {
+                    const Eigen::Index k = static_cast<Eigen::Index>(i);
+                    const double q0 = from[free[i]], qo = kept_.origin_q[free[i]];
+                    du_[k] += h00 * qo + h10 * d * kept_.origin_tangent[k] + (h01 - 1) * q0 + h11 * d * tangent_[k] -
+                              h * tangent_[k];
+                }
+            }
             if (du_.allFinite()) {
                 predicted_q_ = from;
                 const std::vector<int>& free = system_.freeCoordinates();
@@ -300,7 +313,7 @@ private:
         Evaluation at;
         double sweep = 0;
         bool valid = false;
-        Eigen::VectorXd origin_tangent;
+        Eigen::VectorXd origin_tangent, origin_q;
         double origin_sweep = 0;
         bool has_origin = false;  // its prediction was taken
     };
