@@ -27,32 +27,26 @@ bool unloaded(const MultibodySystem& system, const Eigen::VectorXd& q, double to
     return sum_N < tolerance_N;
 }
 
+// The residual at q under no sweep load [N + N·mm], and the stiffness there into K if given.
+double residualAt(const MultibodySystem& system, const Eigen::VectorXd& q, Eigen::MatrixXd* K = nullptr) {
+    Configuration c;
+    system.configure(q, c);
+    Eigen::VectorXd Q;
+    Eigen::MatrixXd unused;
+    system.freeLoads(c, 0.0, Q, K ? *K : unused, K != nullptr);
+    return residualNorm(Q);
+}
+
 // The equilibrium at a configuration where nothing is loaded and no external load acts:
 // exact, and a global minimum of the energy whatever the stiffness's eigenvalues say (zero,
 // roundoff, or one-sided limits at a kink).
 void certifyUnloaded(const MultibodySystem& system, const Eigen::VectorXd& q, TreeEquilibrium& e) {
-    Configuration c;
-    system.configure(q, c);
-    Eigen::VectorXd Q;
-    Eigen::MatrixXd K;
-    system.freeLoads(c, 0.0, Q, K, false);
     e.q = q;
-    e.residual = residualNorm(Q);
+    e.residual = residualAt(system, q);
     e.solved = true;
     e.reason = FailureReason::None;
     e.detail.clear();
     e.min_eigenvalue = 0;  // nothing is loaded, so nothing is stiff
-}
-
-// The residual at q [N + N·mm], and the stability of its stiffness into e.
-double loadsAt(const MultibodySystem& system, const Eigen::VectorXd& q, TreeEquilibrium& e) {
-    Configuration c;
-    system.configure(q, c);
-    Eigen::VectorXd Q;
-    Eigen::MatrixXd K;
-    system.freeLoads(c, 0.0, Q, K, true);
-    judgeStability(K, e);
-    return residualNorm(Q);
 }
 
 // The total potential energy under the sweep's value [N·mm]: the elements' and the loads'.
@@ -190,7 +184,9 @@ TreeRest solveTreeRest(const MultibodySystem& system, const SolverSettings& sett
             TreeZone sub = treeNeutralZone(system, reference, out.equilibrium.q, scope);
             if (sub.exists) {
                 out.equilibrium.q = sub.rest;
-                out.equilibrium.residual = loadsAt(system, sub.rest, out.equilibrium);
+                Eigen::MatrixXd K;
+                out.equilibrium.residual = residualAt(system, sub.rest, &K);
+                judgeStability(K, out.equilibrium);
                 out.zone = std::move(sub);
                 return out;
             }

@@ -10,6 +10,7 @@
 
 #include "model/ankle_system.h"
 #include "model/load_sweep.h"
+#include "support/replaced.h"
 #include "xml/model_reader.h"
 
 namespace ankle {
@@ -22,12 +23,7 @@ std::string source(const std::string& relative) {
     return s.str();
 }
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const std::size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) s.replace(at, from.size(), to);
-    return s;
-}
+using test::replaced;
 
 // The laws written out again, from their definitions.
 double blankevoortForce(double k, double et, double strain) {

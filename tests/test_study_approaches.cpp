@@ -17,6 +17,7 @@
 #include "app/study/study_runner.h"
 #include "description/approach_kinds.h"
 #include "description/input_error.h"
+#include "support/replaced.h"
 #include "support/temp_dir.h"
 #include "xml/default_model.h"
 #include "xml/default_study.h"
@@ -30,11 +31,7 @@ using test::readFile;
 namespace fs = std::filesystem;
 const fs::path kSource = ANKLE_SOURCE_DIR;
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return at == std::string::npos ? s : s.replace(at, from.size(), to);
-}
+using test::replaced;
 
 StudyRunResult runInto(const StudyDescription& study, const fs::path& dir, int models, bool report,
                        RecordDetail records = RecordDetail::Compact) {

@@ -8,6 +8,7 @@
 
 #include "description/approach_kinds.h"
 #include "description/input_error.h"
+#include "support/replaced.h"
 #include "xml/default_model.h"
 #include "xml/study_reader.h"
 
@@ -32,11 +33,7 @@ const std::string kStudy = R"XML(<?xml version="1.0"?>
 </ankle_study>
 )XML";
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return at == std::string::npos ? s : s.replace(at, from.size(), to);
-}
+using test::replaced;
 
 // Reads `xml` and returns the error message ("study.xml:LINE: ...").
 std::string errorOf(const std::string& xml) {

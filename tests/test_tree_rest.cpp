@@ -17,14 +17,17 @@
 #include "model/force_laws.h"
 #include "model/multibody_statics.h"
 #include "model/tree_rest.h"
+#include "support/replaced.h"
 #include "tests/support/tree_zone_models.h"
 #include "xml/model_reader.h"
 
 namespace ankle {
 namespace {
 
+using test::expectTheBox;
 using test::kBoxModel;
 using test::rangeOf;
+using test::replaced;
 
 // A wheel on a planar joint, its translations held, with a ligament of slack length 92 mm
 // from the fixed point (100, 0) to the wheel's point (10, 0). Its length is
@@ -75,10 +78,7 @@ TEST(TreeRest, BoxZoneRangesAndTheRestRuleAreTheClosedForm) {
     ASSERT_TRUE(rest.equilibrium.solved);
     ASSERT_TRUE(rest.zone.exists);
     ASSERT_TRUE(rest.zone.bounded);
-    EXPECT_NEAR(rangeOf(rest.zone, "x_mm").lo, 5, 1e-6);
-    EXPECT_NEAR(rangeOf(rest.zone, "x_mm").hi, 15, 1e-6);
-    EXPECT_NEAR(rangeOf(rest.zone, "y_mm").lo, -2, 1e-6);
-    EXPECT_NEAR(rangeOf(rest.zone, "y_mm").hi, 2, 1e-6);
+    expectTheBox(rest.zone);
     // The held rotation keeps its value.
     EXPECT_EQ(rangeOf(rest.zone, "theta_deg").lo, 0);
     EXPECT_EQ(rangeOf(rest.zone, "theta_deg").hi, 0);
@@ -176,54 +176,26 @@ TEST(TreeRest, TheBoxRestIsTheSameFromAnyStart) {
 // from a prestrained ligament, so that no configuration leaves every element slack and
 // the model as a whole has no neutral zone. Nothing loads the slider in its box, though:
 // the slider's zone is the box, in the carrier's frame, which is the fixed one.
-const char* const kCarriedBoxModel = R"(<?xml version="1.0"?>
-<ankle_model name="carried box" version="1">
-  <units length="mm" force="N" moment="N*m" modulus="MPa"/>
-  <bodies>
-    <body name="ground" fixed="true"/>
-    <body name="carrier"/>
-    <body name="slider"/>
-  </bodies>
-  <joint name="hang" type="planar" parent="ground" child="carrier"/>
-  <joint name="slide" type="planar" parent="carrier" child="slider"/>
-  <ligaments>
-    <ligament name="hanger" A="10" B="40" slack_length="90">
-      <origin body="ground" x="0" y="100" z="0"/>
-      <insertion body="carrier" x="0" y="0" z="0"/>
-    </ligament>
-  </ligaments>
-  <contacts>
-    <contact name="left">
-      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
-      <plane body="carrier" x="4" y="0" z="0" normal_x="1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
-    </contact>
-    <contact name="right">
-      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
-      <plane body="carrier" x="16" y="0" z="0" normal_x="-1" normal_y="0" normal_z="0" E="30" nu="0.4"/>
-    </contact>
-    <contact name="bottom">
-      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
-      <plane body="carrier" x="0" y="-3" z="0" normal_x="0" normal_y="1" normal_z="0" E="30" nu="0.4"/>
-    </contact>
-    <contact name="top">
-      <convex body="slider" x="0" y="0" z="0" radius="1" E="30" nu="0.4"/>
-      <plane body="carrier" x="0" y="3" z="0" normal_x="0" normal_y="-1" normal_z="0" E="30" nu="0.4"/>
-    </contact>
-  </contacts>
-  <load body="slider" force_min="-10" force_max="10" steps="5" axis_x="0" axis_y="1" axis_z="0">
-    <hold coordinate="hang.theta" value="0"/>
-    <hold coordinate="hang.x" value="0"/>
-    <hold coordinate="hang.y" value="0"/>
-    <hold coordinate="slide.theta" value="0"/>
-  </load>
-</ankle_model>
-)";
+std::string carriedBox() {
+    std::string xml = replaced(kBoxModel, "<body name=\"slider\"/>", "<body name=\"carrier\"/><body name=\"slider\"/>");
+    xml = replaced(xml, "<joint name=\"slide\" type=\"planar\" parent=\"ground\" child=\"slider\"/>",
+                   "<joint name=\"hang\" type=\"planar\" parent=\"ground\" child=\"carrier\"/>"
+                   "<joint name=\"slide\" type=\"planar\" parent=\"carrier\" child=\"slider\"/>");
+    xml = replaced(xml, "<ligaments>",
+                   "<ligaments><ligament name=\"hanger\" A=\"10\" B=\"40\" slack_length=\"90\">"
+                   "<origin body=\"ground\" x=\"0\" y=\"100\" z=\"0\"/><insertion body=\"carrier\" x=\"0\" y=\"0\" "
+                   "z=\"0\"/></ligament>");
+    for (int wall = 0; wall < 4; ++wall) xml = replaced(xml, "<plane body=\"ground\"", "<plane body=\"carrier\"");
+    return replaced(xml, "<hold coordinate=\"theta\" value=\"0\"/>",
+                    "<hold coordinate=\"hang.theta\" value=\"0\"/><hold coordinate=\"hang.x\" value=\"0\"/>"
+                    "<hold coordinate=\"hang.y\" value=\"0\"/><hold coordinate=\"slide.theta\" value=\"0\"/>");
+}
 
 // The rest rule in the unloaded slider's coordinates alone: the box's point nearest the
 // reference, (5, 0), from a start outside the box and from one inside it, where Newton
 // alone would stay (nothing is loaded there).
 TEST(TreeRest, AnUnloadedSubtreeTakesTheRestRuleInItsCoordinates) {
-    const ModelDescription model = readModelString(kCarriedBoxModel, "carried box");
+    const ModelDescription model = readModelString(carriedBox(), "carried box");
     const MultibodySystem system(model);
     Eigen::VectorXd inside = system.start();
     inside[4] = 9;
@@ -232,10 +204,7 @@ TEST(TreeRest, AnUnloadedSubtreeTakesTheRestRuleInItsCoordinates) {
         const TreeRest rest = solveTreeRest(system, model.solver, system.start(), from);
         ASSERT_TRUE(rest.equilibrium.solved);
         ASSERT_TRUE(rest.zone.exists);
-        EXPECT_NEAR(rangeOf(rest.zone, "slide.x_mm").lo, 5, 1e-6);
-        EXPECT_NEAR(rangeOf(rest.zone, "slide.x_mm").hi, 15, 1e-6);
-        EXPECT_NEAR(rangeOf(rest.zone, "slide.y_mm").lo, -2, 1e-6);
-        EXPECT_NEAR(rangeOf(rest.zone, "slide.y_mm").hi, 2, 1e-6);
+        expectTheBox(rest.zone, "slide.");
         EXPECT_EQ(rangeOf(rest.zone, "hang.x_mm").lo, rangeOf(rest.zone, "hang.x_mm").hi);
         const Eigen::VectorXd& q = rest.equilibrium.q;
         EXPECT_NEAR(system.coordinateValue(q, 4), 5, 1e-6) << "from " << from.transpose();

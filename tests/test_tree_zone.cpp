@@ -12,6 +12,7 @@
 namespace ankle {
 namespace {
 
+using test::expectTheBox;
 using test::kBoxModel;
 using test::rangeOf;
 
@@ -25,10 +26,7 @@ TEST(TreeZone, PhaseOneFindsTheBoxFromNearAndFarOutsideIt) {
         from[2] = y;
         const TreeZone z = treeNeutralZone(system, system.start(), from);
         ASSERT_TRUE(z.exists) << "from (" << x << ", " << y << ")";
-        EXPECT_NEAR(rangeOf(z, "x_mm").lo, 5, 1e-6);
-        EXPECT_NEAR(rangeOf(z, "x_mm").hi, 15, 1e-6);
-        EXPECT_NEAR(rangeOf(z, "y_mm").lo, -2, 1e-6);
-        EXPECT_NEAR(rangeOf(z, "y_mm").hi, 2, 1e-6);
+        expectTheBox(z);
     }
 }
 

@@ -1,6 +1,8 @@
 // The models and checks the tree zone's and the tree rest's tests share.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +58,15 @@ inline const ZoneRange& rangeOf(const TreeZone& zone, const std::string& name) {
     for (const ZoneRange& r : zone.ranges)
         if (r.name == name) return r;
     throw std::runtime_error("no range " + name);
+}
+
+// The zone is kBoxModel's box, [5, 15] × [-2, 2] mm, in the coordinates named
+// `joint` + "x_mm" and + "y_mm" ("" for the box's own model, "slide." where it is carried).
+inline void expectTheBox(const TreeZone& zone, const std::string& joint = "") {
+    EXPECT_NEAR(rangeOf(zone, joint + "x_mm").lo, 5, 1e-6);
+    EXPECT_NEAR(rangeOf(zone, joint + "x_mm").hi, 15, 1e-6);
+    EXPECT_NEAR(rangeOf(zone, joint + "y_mm").lo, -2, 1e-6);
+    EXPECT_NEAR(rangeOf(zone, joint + "y_mm").hi, 2, 1e-6);
 }
 
 }  // namespace ankle::test
