@@ -64,8 +64,10 @@ void printZone(const Zone& zone) {
         std::printf("neutral zone: none (the rest is unique)\n");
         return;
     }
+    // A tree's zone may be a subtree's alone (tree_zone.h): its coordinates are those that vary.
     std::printf(
-        "neutral zone (no ligament taut, no contact touching; the rest is its pose nearest the reference pose):\n");
+        "neutral zone (no ligament taut, no contact touching on the bodies whose coordinates vary; the rest is "
+        "its pose nearest the reference pose):\n");
     for (const ZoneRange& r : zone.ranges)
         std::printf("  %-22s %12.4f to %12.4f  (width %.4f)\n", r.name.c_str(), r.lo, r.hi, r.hi - r.lo);
 }
