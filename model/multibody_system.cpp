@@ -42,7 +42,7 @@ public:
             b.applyForceToBodyPoint(s, b.findStationAtGroundPoint(s, x_ground), f, F);
         };
         for (const MultibodyElement& e : forces_.elements()) {
-            if (e.kind == ElementKind::Contact && e.geometry == ContactGeometry::SpherePlane) {
+            if (!e.isPath()) {
                 const SimTK::Vec3 xc = at(e.points[0]), xp = at(e.points[1]);
                 const SimTK::Vec3 n = bodies_[e.points[1].body].getBodyRotation(s) * toSimTK(e.normal_local);
                 const double T = e.at(SimTK::dot(xc - xp, n)).tension_N;

@@ -262,6 +262,14 @@ TreeResponseRange responseRange(const MultibodySystem& system, TreeZoneBarrier& 
     return r;
 }
 
+// The whole model: every free coordinate, every element.
+ZoneScope wholeModel(const MultibodySystem& system) {
+    ZoneScope scope;
+    scope.coordinates = system.freeCoordinates();
+    for (int i = 0; i < static_cast<int>(system.forces().elements().size()); ++i) scope.elements.push_back(i);
+    return scope;
+}
+
 // Two rest rule ends closer than this [mm², relative above 1 mm²] are one minimum.
 constexpr double kRestGap_mm2 = 1e-8;
 
@@ -409,13 +417,6 @@ ZoneScope unloadedSubtrees(const MultibodySystem& system, const Eigen::VectorXd&
     std::sort(scope.coordinates.begin(), scope.coordinates.end());
     std::sort(scope.elements.begin(), scope.elements.end());
     if (scope.coordinates.empty()) scope.elements.clear();
-    return scope;
-}
-
-ZoneScope wholeModel(const MultibodySystem& system) {
-    ZoneScope scope;
-    scope.coordinates = system.freeCoordinates();
-    for (int i = 0; i < static_cast<int>(system.forces().elements().size()); ++i) scope.elements.push_back(i);
     return scope;
 }
 

@@ -58,9 +58,6 @@ struct ZoneScope {
     std::vector<int> elements;     // indices into MultibodyForces::elements(), ascending
 };
 
-// The whole model: every free coordinate, every element.
-ZoneScope wholeModel(const MultibodySystem& system);
-
 // The subtrees of bodies that nothing loads at q: every element with a point on one of
 // their bodies carries less than the tolerance [N], and no constant load acts on them. At
 // an equilibrium where the rest of the tree is loaded, each configuration of theirs that
